@@ -1,0 +1,2 @@
+add_executable(preProcess preProcess.cpp)
+target_link_libraries(preProcess PRIVATE sphGeometry)

@@ -1,0 +1,2 @@
+add_executable(sphFoam sphFoam.cpp)
+target_link_libraries(sphFoam PRIVATE sphSolver)

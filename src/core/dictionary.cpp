@@ -1,0 +1,507 @@
+#include "core/dictionary.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "core/errors.h"
+
+namespace sph {
+
+namespace {
+
+// Deeper nesting than this can only come from a recursive alias (&x [*x]), which would
+// otherwise send every walk over the tree into endless recursion.
+constexpr int maxDepth = 64;
+// Long values are cut in messages so that an error stays a readable single line.
+constexpr std::size_t maxShownLength = 60;
+
+// 1-based line of a node, or fallback where yaml-cpp has no position for it.
+int lineOf(const YAML::Node& node, int fallback) {
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? fallback : mark.line + 1;
+}
+
+// A value as it appears in an error message: quoted, on one line, cut if long.
+std::string shown(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "an empty value";
+  std::string text;
+  if (node.IsScalar()) {
+    text = node.Scalar();
+  } else {
+    YAML::Emitter out;
+    out.SetSeqFormat(YAML::Flow);
+    out.SetMapFormat(YAML::Flow);
+    out << node;
+    text = out.c_str();
+  }
+  std::string oneLine;
+  for (const char c : text) {
+    if (c == '\n') oneLine += "\\n";
+    else if (c == '\r') oneLine += "\\r";
+    else if (c == '\t') oneLine += "\\t";
+    else oneLine += c;
+  }
+  if (oneLine.size() > maxShownLength) oneLine = oneLine.substr(0, maxShownLength - 3) + "...";
+  return fmt::format("'{}'", oneLine);
+}
+
+// from_chars does not take the leading '+' that YAML allows.
+std::string_view withoutPlus(std::string_view text) {
+  if (text.size() > 1 && text[0] == '+' && text[1] != '+' && text[1] != '-') text.remove_prefix(1);
+  return text;
+}
+
+// Parses a YAML number with from_chars (locale independent, unlike yaml-cpp's stream-based
+// conversion). Returns why the text is unusable ("" if it is a finite number).
+std::string parseNumber(std::string_view text, double& value) {
+  const std::string_view body = withoutPlus(text);
+  std::string lower(!body.empty() && body[0] == '-' ? body.substr(1) : body);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == ".inf" || lower == ".nan") return "not a finite number";
+
+  const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), value);
+  if (ptr != body.data() + body.size() || body.empty()) return "not a number";
+  if (ec == std::errc::result_out_of_range) return "out of range";
+  if (ec != std::errc()) return "not a number";
+  if (!std::isfinite(value)) return "not a finite number";
+  return "";
+}
+
+// Parses an integer; "1e3" and "2.0" count, being integer values. Returns why the text is
+// unusable ("" if it is an integer).
+std::string parseInteger(std::string_view text, long& value) {
+  const std::string_view body = withoutPlus(text);
+  const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), value);
+  if (!body.empty() && ptr == body.data() + body.size()) {
+    return ec == std::errc::result_out_of_range ? "out of range" : "";
+  }
+  double number = 0.0;
+  if (!parseNumber(text, number).empty() || number != std::trunc(number)) return "not an integer";
+  // Beyond 2^53 a double no longer holds every integer, so the value would not be exact.
+  constexpr double exactLimit = 9007199254740992.0;
+  if (std::abs(number) > exactLimit) return "out of range";
+  value = static_cast<long>(number);
+  return "";
+}
+
+std::string integerDescription(long min, long max) {
+  const bool hasMin = min != std::numeric_limits<long>::min();
+  const bool hasMax = max != std::numeric_limits<long>::max();
+  if (hasMin && hasMax) return fmt::format("an integer in [{}, {}]", min, max);
+  if (hasMin) return fmt::format("an integer >= {}", min);
+  if (hasMax) return fmt::format("an integer <= {}", max);
+  return "an integer";
+}
+
+// The part of Bounds::describe after "a number", shared with the plural list description.
+std::string boundsCondition(const Bounds& b) {
+  const bool hasMin = std::isfinite(b.min);
+  const bool hasMax = std::isfinite(b.max);
+  if (hasMin && hasMax) {
+    return fmt::format(" in {}{}, {}{}", b.minOpen ? '(' : '[', b.min, b.max, b.maxOpen ? ')' : ']');
+  }
+  if (hasMin) return fmt::format(" {} {}", b.minOpen ? ">" : ">=", b.min);
+  if (hasMax) return fmt::format(" {} {}", b.maxOpen ? "<" : "<=", b.max);
+  return "";
+}
+
+// "a list of 2 or 3 numbers > 0"
+std::string listDescription(const std::vector<std::size_t>& lengths, const Bounds& bounds) {
+  std::string count;
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    if (i > 0) count += i + 1 == lengths.size() ? " or " : ", ";
+    count += std::to_string(lengths[i]);
+  }
+  const bool singular = lengths.size() == 1 && lengths[0] == 1;
+  return fmt::format("a list of {}{}{}", count, count.empty() ? "" : " ",
+                     singular ? "number" : "numbers") +
+         boundsCondition(bounds);
+}
+
+// The number in a node that must be a finite scalar within bounds, or the error message.
+std::string checkNumber(const YAML::Node& node, const Bounds& bounds, double& value) {
+  const std::string expected = fmt::format("expected {}, got {}", bounds.describe(), shown(node));
+  if (!node.IsScalar()) return expected;
+  const std::string problem = parseNumber(node.Scalar(), value);
+  if (problem == "not a number") return expected;
+  if (!problem.empty()) return fmt::format("{} ({})", expected, problem);
+  if (!bounds.contains(value)) return expected;
+  return "";
+}
+
+// The error message for a node that must be one of the allowed words, or "" if it is one.
+std::string checkWord(const YAML::Node& node, const std::vector<std::string>& allowed) {
+  if (node.IsScalar() &&
+      std::find(allowed.begin(), allowed.end(), node.Scalar()) != allowed.end()) {
+    return "";
+  }
+  std::string message = fmt::format("expected one of {}, got {}", fmt::join(allowed, ", "), shown(node));
+  if (node.IsScalar()) {
+    const std::string match = closestMatch(node.Scalar(), allowed);
+    if (!match.empty()) message += fmt::format("; did you mean '{}'?", match);
+  }
+  return message;
+}
+
+std::string formatList(const std::vector<double>& values) {
+  return fmt::format("[{}]", fmt::join(values, ", "));
+}
+
+// Every map key must be a word and appear once; checked for the whole file up front because
+// yaml-cpp silently keeps duplicates (and lookups would then see only the first).
+void checkKeys(const YAML::Node& node, const std::string& fileName, const std::string& scope,
+               int depth) {
+  const int line = lineOf(node, 1);
+  const auto failHere = [&](int at, const std::string& message) {
+    throw InputError(scope.empty() ? fmt::format("{}:{}: {}", fileName, at, message)
+                                   : fmt::format("{}:{}: {}: {}", fileName, at, scope, message));
+  };
+  if (depth > maxDepth) failHere(line, fmt::format("nested deeper than {} levels", maxDepth));
+
+  if (node.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto& entry : node) {
+      const int keyLine = lineOf(entry.first, line);
+      if (!entry.first.IsScalar()) {
+        failHere(keyLine, fmt::format("keys must be words, got {}", shown(entry.first)));
+      }
+      const std::string& key = entry.first.Scalar();
+      const auto [it, inserted] = seen.emplace(key, keyLine);
+      if (!inserted) {
+        failHere(keyLine, fmt::format("duplicate key '{}' (first given at line {})", key, it->second));
+      }
+      checkKeys(entry.second, fileName, scope.empty() ? key : scope + "." + key, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    std::size_t index = 0;
+    for (const auto& element : node) {
+      checkKeys(element, fileName, fmt::format("{}[{}]", scope, index++), depth + 1);
+    }
+  }
+}
+
+// Levenshtein distance, ignoring case (a wrongly capitalised key is still a near miss).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  const auto same = [](char x, char y) {
+    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+  };
+  std::vector<std::size_t> previous(b.size() + 1);
+  std::vector<std::size_t> current(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    current[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1,
+                             previous[j - 1] + (same(a[i - 1], b[j - 1]) ? 0 : 1)});
+    }
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
+}
+
+}  // namespace
+
+bool Bounds::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (v < min || (minOpen && v == min)) return false;
+  if (v > max || (maxOpen && v == max)) return false;
+  return true;
+}
+
+std::string Bounds::describe() const { return "a number" + boundsCondition(*this); }
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string* best = nullptr;
+  std::size_t bestDistance = 0;
+  for (const auto& candidate : candidates) {
+    const std::size_t d = editDistance(word, candidate);
+    if (!best || d < bestDistance) {
+      best = &candidate;
+      bestDistance = d;
+    }
+  }
+  if (!best) return "";
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  // A distance as long as the longer word means nothing is shared ("ab" vs "cd").
+  const std::size_t longer = std::max(word.size(), best->size());
+  return bestDistance <= limit && bestDistance < longer ? *best : "";
+}
+
+Dictionary::Dictionary(YAML::Node node, std::shared_ptr<Shared> shared, std::string scope,
+                       int line)
+    : node_(std::move(node)), shared_(std::move(shared)), scope_(std::move(scope)), line_(line) {}
+
+Dictionary Dictionary::read(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  // Opening a directory succeeds on Linux; only the read would fail, with a vaguer reason.
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(fmt::format("cannot read dictionary '{}': is a directory", name));
+  }
+  errno = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    const std::string reason = errno != 0 ? std::strerror(errno) : "cannot open file";
+    throw InputError(fmt::format("cannot read dictionary '{}': {}", name, reason));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw InputError(fmt::format("cannot read dictionary '{}': read error", name));
+  }
+  return parse(text.str(), name);
+}
+
+Dictionary Dictionary::parse(const std::string& text, const std::string& fileName) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    if (e.mark.is_null()) throw InputError(fmt::format("{}: malformed YAML: {}", fileName, e.msg));
+    throw InputError(fmt::format("{}:{}:{}: malformed YAML: {}", fileName, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+  if (documents.size() > 1) {
+    throw InputError(fmt::format("{}:{}: expected a single YAML document, found {} (separated by '---')",
+                                 fileName, lineOf(documents[1], 1), documents.size()));
+  }
+  YAML::Node root = documents.empty() ? YAML::Node(YAML::NodeType::Map) : documents[0];
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) {
+    throw InputError(fmt::format("{}:{}: expected a dictionary ('key: value' lines) at the top level, got {}",
+                                 fileName, lineOf(root, 1), shown(root)));
+  }
+  checkKeys(root, fileName, "", 0);
+
+  auto shared = std::make_shared<Shared>();
+  shared->fileName = fileName;
+  const int line = lineOf(root, 1);
+  return Dictionary(std::move(root), std::move(shared), "", line);
+}
+
+std::optional<Dictionary::Entry> Dictionary::lookup(const std::string& key) const {
+  // Iterating (rather than operator[]) gives the key's own position: the value's mark is
+  // unreliable (an empty value points at the next line, an alias at its anchor).
+  if (!node_.IsMap()) return std::nullopt;
+  for (const auto& entry : node_) {
+    if (entry.first.Scalar() == key) return Entry{entry.second, lineOf(entry.first, line_)};
+  }
+  return std::nullopt;
+}
+
+Dictionary::Entry Dictionary::require(const std::string& key) const {
+  auto entry = lookup(key);
+  if (!entry) failAt(line_, scope_, fmt::format("missing required key '{}'", key));
+  return *entry;
+}
+
+std::string Dictionary::qualified(const std::string& key) const {
+  if (scope_.empty()) return key;
+  if (key.empty()) return scope_;
+  return scope_ + "." + key;
+}
+
+void Dictionary::record(const std::string& key, const std::string& value, bool isDefault) const {
+  const std::string name = qualified(key);
+  if (!shared_->recordedKeys.insert(name).second) return;
+  shared_->settings.push_back(fmt::format("{}: {}{}", name, value, isDefault ? " (default)" : ""));
+}
+
+void Dictionary::failAt(int line, const std::string& what, const std::string& message) const {
+  std::string text = what.empty() ? fmt::format("{}:{}: {}", shared_->fileName, line, message)
+                                  : fmt::format("{}:{}: {}: {}", shared_->fileName, line, what, message);
+  // Callers of fail() may pass any text; an error must still be a single line.
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  throw InputError(text);
+}
+
+bool Dictionary::found(const std::string& key) const { return lookup(key).has_value(); }
+
+std::vector<std::string> Dictionary::keys() const {
+  std::vector<std::string> result;
+  if (!node_.IsMap()) return result;
+  for (const auto& entry : node_) result.push_back(entry.first.Scalar());
+  return result;
+}
+
+void Dictionary::allowOnly(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) return;
+  for (const auto& entry : node_) {
+    const std::string& key = entry.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string message = fmt::format("unknown key '{}'", key);
+    const std::string match = closestMatch(key, allowed);
+    message += match.empty() ? ";" : fmt::format("; did you mean '{}'?", match);
+    message += allowed.empty() ? " no keys are allowed here"
+                               : fmt::format(" allowed keys: {}", fmt::join(allowed, ", "));
+    failAt(lineOf(entry.first, line_), scope_, message);
+  }
+}
+
+double Dictionary::scalar(const std::string& key, const Bounds& bounds) const {
+  const Entry entry = require(key);
+  double value = 0.0;
+  const std::string error = checkNumber(entry.value, bounds, value);
+  if (!error.empty()) failAt(entry.line, qualified(key), error);
+  record(key, fmt::format("{}", value), false);
+  return value;
+}
+
+double Dictionary::scalar(const std::string& key, double def, const Bounds& bounds) const {
+  if (found(key)) return scalar(key, bounds);
+  record(key, fmt::format("{}", def), true);
+  return def;
+}
+
+long Dictionary::integer(const std::string& key, long min, long max) const {
+  const Entry entry = require(key);
+  const std::string expected =
+      fmt::format("expected {}, got {}", integerDescription(min, max), shown(entry.value));
+  if (!entry.value.IsScalar()) failAt(entry.line, qualified(key), expected);
+  long value = 0;
+  const std::string problem = parseInteger(entry.value.Scalar(), value);
+  if (problem == "not an integer") failAt(entry.line, qualified(key), expected);
+  if (!problem.empty()) failAt(entry.line, qualified(key), fmt::format("{} ({})", expected, problem));
+  if (value < min || value > max) failAt(entry.line, qualified(key), expected);
+  record(key, fmt::format("{}", value), false);
+  return value;
+}
+
+long Dictionary::integer(const std::string& key, long def, long min, long max) const {
+  if (found(key)) return integer(key, min, max);
+  record(key, fmt::format("{}", def), true);
+  return def;
+}
+
+bool Dictionary::boolean(const std::string& key) const {
+  const Entry entry = require(key);
+  bool value = false;
+  // yaml-cpp's own rule: true/false, yes/no, on/off (and y/n) in lower, Upper or UPPER case.
+  if (!entry.value.IsScalar() || !YAML::convert<bool>::decode(entry.value, value)) {
+    failAt(entry.line, qualified(key),
+           fmt::format("expected true or false (or yes/no, on/off), got {}", shown(entry.value)));
+  }
+  record(key, value ? "true" : "false", false);
+  return value;
+}
+
+bool Dictionary::boolean(const std::string& key, bool def) const {
+  if (found(key)) return boolean(key);
+  record(key, def ? "true" : "false", true);
+  return def;
+}
+
+std::string Dictionary::word(const std::string& key, const std::vector<std::string>& allowed) const {
+  const Entry entry = require(key);
+  const std::string error = checkWord(entry.value, allowed);
+  if (!error.empty()) failAt(entry.line, qualified(key), error);
+  record(key, entry.value.Scalar(), false);
+  return entry.value.Scalar();
+}
+
+std::string Dictionary::word(const std::string& key, const std::string& def,
+                             const std::vector<std::string>& allowed) const {
+  if (found(key)) return word(key, allowed);
+  record(key, def, true);
+  return def;
+}
+
+std::vector<std::string> Dictionary::wordList(const std::string& key,
+                                              const std::vector<std::string>& allowed) const {
+  const Entry entry = require(key);
+  if (!entry.value.IsSequence()) {
+    failAt(entry.line, qualified(key),
+           fmt::format("expected a list of words out of {}, got {}", fmt::join(allowed, ", "),
+                       shown(entry.value)));
+  }
+  std::vector<std::string> words;
+  for (const auto& element : entry.value) {
+    const std::string error = checkWord(element, allowed);
+    if (!error.empty()) {
+      failAt(lineOf(element, entry.line), fmt::format("{}[{}]", qualified(key), words.size()), error);
+    }
+    words.push_back(element.Scalar());
+  }
+  record(key, fmt::format("[{}]", fmt::join(words, ", ")), false);
+  return words;
+}
+
+std::vector<double> Dictionary::scalarList(const std::string& key,
+                                           const std::vector<std::size_t>& lengths,
+                                           const Bounds& bounds) const {
+  const Entry entry = require(key);
+  const std::string expected = "expected " + listDescription(lengths, bounds);
+  if (!entry.value.IsSequence()) {
+    failAt(entry.line, qualified(key), fmt::format("{}, got {}", expected, shown(entry.value)));
+  }
+  const std::size_t size = entry.value.size();
+  if (!lengths.empty() && std::find(lengths.begin(), lengths.end(), size) == lengths.end()) {
+    failAt(entry.line, qualified(key),
+           fmt::format("{}, got a list of length {}: {}", expected, size, shown(entry.value)));
+  }
+  std::vector<double> values;
+  values.reserve(size);
+  for (const auto& element : entry.value) {
+    double value = 0.0;
+    const std::string error = checkNumber(element, bounds, value);
+    if (!error.empty()) {
+      failAt(lineOf(element, entry.line), fmt::format("{}[{}]", qualified(key), values.size()), error);
+    }
+    values.push_back(value);
+  }
+  record(key, formatList(values), false);
+  return values;
+}
+
+std::vector<double> Dictionary::scalarList(const std::string& key, const std::vector<double>& def,
+                                           const std::vector<std::size_t>& lengths,
+                                           const Bounds& bounds) const {
+  if (found(key)) return scalarList(key, lengths, bounds);
+  record(key, formatList(def), true);
+  return def;
+}
+
+Dictionary Dictionary::subDict(const std::string& key) const {
+  const Entry entry = require(key);
+  // "key:" with nothing after it is YAML null; read it as an empty dictionary.
+  if (entry.value.IsNull()) {
+    return Dictionary(YAML::Node(YAML::NodeType::Map), shared_, qualified(key), entry.line);
+  }
+  if (!entry.value.IsMap()) {
+    failAt(entry.line, qualified(key),
+           fmt::format("expected a dictionary (indented 'key: value' lines), got {}", shown(entry.value)));
+  }
+  return Dictionary(entry.value, shared_, qualified(key), entry.line);
+}
+
+Dictionary Dictionary::optionalSubDict(const std::string& key) const {
+  if (found(key)) return subDict(key);
+  return Dictionary(YAML::Node(YAML::NodeType::Map), shared_, qualified(key), line_);
+}
+
+std::string Dictionary::where(const std::string& key) const {
+  const auto entry = key.empty() ? std::nullopt : lookup(key);
+  return fmt::format("{}:{}", shared_->fileName, entry ? entry->line : line_);
+}
+
+void Dictionary::fail(const std::string& key, const std::string& message) const {
+  const auto entry = key.empty() ? std::nullopt : lookup(key);
+  failAt(entry ? entry->line : line_, qualified(key), message);
+}
+
+std::vector<std::string> Dictionary::settings() const { return shared_->settings; }
+
+}  // namespace sph

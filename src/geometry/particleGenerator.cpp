@@ -1,0 +1,274 @@
+#include "geometry/particleGenerator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "core/errors.h"
+
+namespace sph::geometry {
+
+namespace {
+
+const char* axisName(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+std::vector<int> activeAxes(int dimension) {
+  return dimension == 2 ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2};
+}
+
+// Lattice index range of a block along one axis: points k dx with lo < k dx <= hi after
+// snapping lo and hi to the lattice, i.e. round((hi - lo)/dx) points. A face on a wall line
+// then leaves its first row dx from the wall, as in SPHysics and DualSPHysics.
+struct AxisRange {
+  long first, last;  // inclusive lattice indices
+};
+
+AxisRange axisRange(double lo, double hi, double dx) {
+  const long a = std::lround(lo / dx), b = std::lround(hi / dx);
+  return {a + 1, b};
+}
+
+// Spatial hash of points for "is there a point within distance d" queries.
+class PointHash {
+ public:
+  explicit PointHash(double cell) : cell_(cell) {}
+  void insert(const Point& p, std::size_t index) { cells_[key(p)].push_back({p, index}); }
+
+  // Index of the nearest stored point within radius, or npos.
+  std::size_t nearest(const Point& p, double radius) const {
+    std::size_t best = npos;
+    double bestD2 = radius * radius;
+    const auto c = coords(p);
+    for (long i = -1; i <= 1; ++i)
+      for (long j = -1; j <= 1; ++j)
+        for (long k = -1; k <= 1; ++k) {
+          auto it = cells_.find(pack(c[0] + i, c[1] + j, c[2] + k));
+          if (it == cells_.end()) continue;
+          for (const auto& [q, index] : it->second) {
+            const double d2 = (q - p).squaredNorm();
+            if (d2 < bestD2 || (d2 == bestD2 && best != npos && index < best)) {
+              bestD2 = d2;
+              best = index;
+            }
+          }
+        }
+    return best;
+  }
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+ private:
+  std::array<long, 3> coords(const Point& p) const {
+    return {static_cast<long>(std::floor(p[0] / cell_)), static_cast<long>(std::floor(p[1] / cell_)),
+            static_cast<long>(std::floor(p[2] / cell_))};
+  }
+  static std::uint64_t pack(long i, long j, long k) {
+    return (static_cast<std::uint64_t>(i + (1 << 20)) << 42) |
+           (static_cast<std::uint64_t>(j + (1 << 20)) << 21) | static_cast<std::uint64_t>(k + (1 << 20));
+  }
+  std::uint64_t key(const Point& p) const {
+    const auto c = coords(p);
+    return pack(c[0], c[1], c[2]);
+  }
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<std::pair<Point, std::size_t>>> cells_;
+};
+
+// Points of one plate layer: along each tangential axis, layer 0 at min + k dx (k = 0..n),
+// layer 1 offset by dx/2 outwards and by dx/2 along the plate.
+std::vector<Point> platePoints(const Plate& plate, int layer, int dimension, double dx) {
+  std::vector<int> tangential;
+  for (int a : activeAxes(dimension)) {
+    if (a != plate.normalAxis) tangential.push_back(a);
+  }
+  std::vector<std::pair<long, long>> ranges;
+  for (int a : tangential) {
+    const long n = std::lround((plate.max[a] - plate.min[a]) / dx);
+    if (layer == 0) {
+      ranges.push_back({0, n});
+    } else {
+      ranges.push_back(plate.extendEnds ? std::pair<long, long>{-1, n} : std::pair<long, long>{0, n - 1});
+    }
+  }
+  const double offset = layer == 0 ? 0.0 : 0.5 * dx;
+  std::vector<Point> points;
+  Point p = plate.min;
+  p[plate.normalAxis] = plate.min[plate.normalAxis] + plate.outward * offset;
+  if (dimension == 2) p[1] = 0.0;
+  const auto& r0 = ranges[0];
+  const std::pair<long, long> r1 = ranges.size() > 1 ? ranges[1] : std::pair<long, long>{0, 0};
+  for (long k1 = r1.first; k1 <= r1.second; ++k1) {
+    for (long k0 = r0.first; k0 <= r0.second; ++k0) {
+      Point q = p;
+      q[tangential[0]] = plate.min[tangential[0]] + (static_cast<double>(k0) * dx + offset);
+      if (tangential.size() > 1) {
+        q[tangential[1]] = plate.min[tangential[1]] + (static_cast<double>(k1) * dx + offset);
+      }
+      points.push_back(q);
+    }
+  }
+  return points;
+}
+
+}  // namespace
+
+double referenceDepth(const Geometry& g) {
+  double H = 0.0;
+  for (const Body& b : g.bodies) {
+    if (b.kind != BodyKind::fluid) continue;
+    const AxisRange r = axisRange(b.block.min[2], b.block.max[2], g.dx);
+    H = std::max(H, static_cast<double>(r.last - r.first + 1) * g.dx);
+  }
+  return H;
+}
+
+void checkBlocksAgainstWalls(const Geometry& g, const std::string& dictFile) {
+  const double tol = 0.5 * g.dx;
+  for (const Body& fluid : g.bodies) {
+    if (fluid.kind != BodyKind::fluid) continue;
+    for (const Body& wall : g.bodies) {
+      for (const Plate& plate : wall.plates) {
+        const int n = plate.normalAxis;
+        const double c = plate.min[n];
+        // The plate's plane cuts the block's interior, and the plate overlaps the block there.
+        bool crosses = c > fluid.block.min[n] + tol && c < fluid.block.max[n] - tol;
+        for (int a : activeAxes(g.dimension)) {
+          if (a == n) continue;
+          crosses = crosses && plate.max[a] > fluid.block.min[a] + tol &&
+                    plate.min[a] < fluid.block.max[a] - tol;
+        }
+        if (crosses) {
+          throw InputError(fmt::format(
+              "{}: fluidBlocks.{}: the block crosses wall '{}' at {} = {}: a block may touch a "
+              "wall but not extend through it",
+              dictFile, fluid.name, plate.label, axisName(n), c));
+        }
+      }
+    }
+  }
+}
+
+io::ParticleFileData generateParticles(const Geometry& g, const Tait& eos, double gravity,
+                                       GenerationReport& report) {
+  io::ParticleFileData out;
+  out.dimension = g.dimension;
+  out.dx = g.dx;
+  out.domainMin = {g.domainMin[0], g.domainMin[1], g.domainMin[2]};
+  out.domainMax = {g.domainMax[0], g.domainMax[1], g.domainMax[2]};
+  out.referenceDepth = referenceDepth(g);
+  out.time = 0.0;
+  const double dx = g.dx;
+  const double mass = eos.rho0 * std::pow(dx, g.dimension);
+  report = {};
+  report.particlesPerBody.assign(g.bodies.size(), 0);
+
+  auto add = [&](const Point& p, double rho, std::uint8_t kind, int body) {
+    out.position.push_back({p[0], p[1], p[2]});
+    out.velocity.push_back({0.0, 0.0, 0.0});
+    out.density.push_back(rho);
+    out.pressure.push_back(eos.pressure(rho));
+    out.mass.push_back(mass);
+    out.kind.push_back(kind);
+    out.body.push_back(body);
+    out.id.push_back(static_cast<std::int64_t>(out.id.size()));
+    ++report.particlesPerBody[static_cast<std::size_t>(body)];
+  };
+
+  // Boundary particles first; a point already made by another plate (a corner) is skipped.
+  PointHash boundary(dx);
+  std::size_t boundaryCount = 0;
+  for (std::size_t b = 0; b < g.bodies.size(); ++b) {
+    const Body& body = g.bodies[b];
+    out.bodyNames.push_back(body.name);
+    if (body.kind == BodyKind::fluid) continue;
+    const std::uint8_t kind = body.kind == BodyKind::fixedWall ? 1 : 2;
+    for (const Plate& plate : body.plates) {
+      for (int layer = 0; layer < body.layers; ++layer) {
+        for (const Point& p : platePoints(plate, layer, g.dimension, dx)) {
+          if (boundary.nearest(p, 0.25 * dx) != PointHash::npos) {
+            ++report.duplicateBoundary;
+            continue;
+          }
+          boundary.insert(p, boundaryCount++);
+          add(p, eos.rho0, kind, static_cast<int>(b));
+        }
+      }
+    }
+  }
+
+  // Fluid blocks on the lattice, hydrostatic from the block's own surface.
+  PointHash fluid(dx);
+  std::vector<double> surfaceOfFluid;  // per fluid particle (in creation order)
+  std::vector<std::size_t> fluidIndex;
+  for (std::size_t b = 0; b < g.bodies.size(); ++b) {
+    const Body& body = g.bodies[b];
+    if (body.kind != BodyKind::fluid) continue;
+    BlockReport br;
+    br.name = body.name;
+    std::array<AxisRange, 3> range{AxisRange{0, 0}, AxisRange{0, 0}, AxisRange{0, 0}};
+    for (int a : activeAxes(g.dimension)) {
+      range[a] = axisRange(body.block.min[a], body.block.max[a], dx);
+      const double asked = body.block.max[a] - body.block.min[a];
+      const long rows = range[a].last - range[a].first + 1;
+      const double made = static_cast<double>(rows) * dx;
+      if (std::abs(made - asked) > 1e-9 * std::max(1.0, asked)) {
+        br.adjustments.push_back(fmt::format(
+            "{} ({}) {} m is not a whole number of spacings dx = {} m: made {} rows, {:.6g} m",
+            a == 2 ? "depth" : "length", axisName(a), asked, dx, rows, made));
+      }
+    }
+    br.surface = static_cast<double>(range[2].last) * dx;
+    const double rhoGOverB = eos.rho0 * gravity / eos.B;
+    for (long k = range[2].first; k <= range[2].last; ++k) {
+      for (long j = range[1].first; j <= range[1].last; ++j) {
+        for (long i = range[0].first; i <= range[0].last; ++i) {
+          const Point p(static_cast<double>(i) * dx, g.dimension == 2 ? 0.0 : static_cast<double>(j) * dx,
+                        static_cast<double>(k) * dx);
+          if (boundary.nearest(p, 0.75 * dx) != PointHash::npos) {
+            ++report.droppedNearBoundary;
+            continue;
+          }
+          if (fluid.nearest(p, 0.25 * dx) != PointHash::npos) continue;  // two blocks overlap
+          const double depth = br.surface - p[2];
+          const double rho = eos.rho0 * std::pow(1.0 + rhoGOverB * depth, 1.0 / eos.gamma);
+          fluid.insert(p, out.size());
+          surfaceOfFluid.push_back(br.surface);
+          fluidIndex.push_back(out.size());
+          add(p, rho, 0, static_cast<int>(b));
+          ++br.particles;
+        }
+      }
+    }
+    report.blocks.push_back(br);
+  }
+
+  // Boundary particles take the hydrostatic density of the water beside them.
+  std::unordered_map<std::size_t, double> surfaceByIndex;
+  for (std::size_t k = 0; k < fluidIndex.size(); ++k) surfaceByIndex[fluidIndex[k]] = surfaceOfFluid[k];
+  const double rhoGOverB = eos.rho0 * gravity / eos.B;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (out.kind[i] == 0) continue;
+    const Point p(out.position[i][0], out.position[i][1], out.position[i][2]);
+    const std::size_t near = fluid.nearest(p, 3.0 * dx);
+    if (near == PointHash::npos) continue;
+    const double depth = surfaceByIndex[near] - p[2];
+    if (depth > 0.0) {
+      out.density[i] = eos.rho0 * std::pow(1.0 + rhoGOverB * depth, 1.0 / eos.gamma);
+      out.pressure[i] = eos.pressure(out.density[i]);
+    }
+  }
+
+  // Bed level: given, or the bottom of the lowest fluid block.
+  out.bedLevel = g.bedLevel;
+  if (!g.bedLevelGiven) {
+    double bed = std::numeric_limits<double>::infinity();
+    for (const Body& b : g.bodies) {
+      if (b.kind == BodyKind::fluid) bed = std::min(bed, b.block.min[2]);
+    }
+    out.bedLevel = bed;
+  }
+  return out;
+}
+
+}  // namespace sph::geometry

@@ -1,0 +1,154 @@
+#include "geometry/preProcessDict.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace sph::geometry {
+
+namespace {
+
+const char* axisName(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+Point readPoint(const Dictionary& d, const std::string& key, int dimension) {
+  const auto v = d.scalarList(key, {3});
+  if (dimension == 2 && v[1] != 0.0) {
+    d.fail(key, fmt::format("a 2D case lives in the x-z plane, so the y component must be 0, got {}", v[1]));
+  }
+  return {v[0], v[1], v[2]};
+}
+
+void readBox(const Dictionary& d, int dimension, Point& min, Point& max) {
+  min = readPoint(d, "min", dimension);
+  max = readPoint(d, "max", dimension);
+  for (int a = 0; a < 3; ++a) {
+    if (dimension == 2 && a == 1) continue;
+    if (!(max[a] > min[a])) {
+      d.fail("max", fmt::format("must exceed min along {} ({} <= {})", axisName(a), max[a], min[a]));
+    }
+  }
+}
+
+std::vector<Plate> boxFaces(const Dictionary& d, const std::string& name, int dimension) {
+  Point min, max;
+  readBox(d, dimension, min, max);
+  std::vector<std::string> faceNames;
+  for (int a = 0; a < 3; ++a) {
+    if (dimension == 2 && a == 1) continue;
+    faceNames.push_back(std::string(axisName(a)) + "Min");
+    faceNames.push_back(std::string(axisName(a)) + "Max");
+  }
+  // Faces listed in `open` get no particles (e.g. the top of an open tank).
+  const std::vector<std::string> openFaces =
+      d.found("open") ? d.wordList("open", faceNames) : std::vector<std::string>{};
+  std::vector<Plate> plates;
+  int f = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (dimension == 2 && a == 1) continue;
+    for (int side = 0; side < 2; ++side, ++f) {
+      if (std::find(openFaces.begin(), openFaces.end(), faceNames[f]) != openFaces.end()) continue;
+      Plate p;
+      p.name = name;
+      p.label = fmt::format("{} (face {})", name, faceNames[f]);
+      p.min = min;
+      p.max = max;
+      p.normalAxis = a;
+      p.outward = side == 0 ? -1 : +1;
+      p.min[a] = p.max[a] = side == 0 ? min[a] : max[a];
+      p.extendEnds = true;
+      plates.push_back(p);
+    }
+  }
+  return plates;
+}
+
+Plate plate(const Dictionary& d, const std::string& name, int dimension) {
+  Plate p;
+  p.name = name;
+  p.label = name;
+  p.min = readPoint(d, "min", dimension);
+  p.max = readPoint(d, "max", dimension);
+  std::vector<std::string> sides{"+x", "-x", "+z", "-z"};
+  if (dimension == 3) sides = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  const std::string outward = d.word("outward", sides);
+  p.outward = outward[0] == '+' ? +1 : -1;
+  p.normalAxis = outward[1] == 'x' ? 0 : outward[1] == 'y' ? 1 : 2;
+  if (p.min[p.normalAxis] != p.max[p.normalAxis]) {
+    d.fail("max", fmt::format("a plate with outward {} must have min and max equal in {} ({} != {})",
+                              outward, axisName(p.normalAxis), p.min[p.normalAxis], p.max[p.normalAxis]));
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (a == p.normalAxis || (dimension == 2 && a == 1)) continue;
+    if (!(p.max[a] > p.min[a])) {
+      d.fail("max", fmt::format("must exceed min along {} ({} <= {})", axisName(a), p.max[a], p.min[a]));
+    }
+  }
+  p.extendEnds = false;
+  return p;
+}
+
+void readWalls(const Dictionary& section, BodyKind kind, int dimension, Geometry& g) {
+  for (const std::string& name : section.keys()) {
+    const Dictionary d = section.subDict(name);
+    d.allowOnly({"type", "min", "max", "open", "outward", "layers"});
+    Body body;
+    body.name = name;
+    body.kind = kind;
+    const std::string type = d.word("type", {"box", "plate"});
+    body.plates = type == "box" ? boxFaces(d, name, dimension)
+                                : std::vector<Plate>{plate(d, name, dimension)};
+    body.layers = static_cast<int>(d.integer("layers", 2, 1, 2));
+    g.bodies.push_back(body);
+  }
+}
+
+}  // namespace
+
+Geometry readPreProcessDict(const Dictionary& dict) {
+  dict.allowOnly({"dimension", "dx", "domain", "bedLevel", "fluidBlocks", "walls", "movingWalls"});
+  Geometry g;
+  g.dimension = static_cast<int>(dict.integer("dimension", 2, 3));
+  g.dx = dict.scalar("dx", Bounds::positive());
+  const Dictionary domain = dict.subDict("domain");
+  domain.allowOnly({"min", "max"});
+  readBox(domain, g.dimension, g.domainMin, g.domainMax);
+  if (dict.found("bedLevel")) {
+    g.bedLevel = dict.scalar("bedLevel", Bounds::any());
+    g.bedLevelGiven = true;
+  }
+
+  readWalls(dict.optionalSubDict("walls"), BodyKind::fixedWall, g.dimension, g);
+  readWalls(dict.optionalSubDict("movingWalls"), BodyKind::movingWall, g.dimension, g);
+
+  const Dictionary blocks = dict.subDict("fluidBlocks");
+  if (blocks.keys().empty()) blocks.fail("", "a case needs at least one fluid block");
+  for (const std::string& name : blocks.keys()) {
+    const Dictionary d = blocks.subDict(name);
+    d.allowOnly({"min", "max"});
+    Body body;
+    body.name = name;
+    body.kind = BodyKind::fluid;
+    body.block.name = name;
+    readBox(d, g.dimension, body.block.min, body.block.max);
+    for (int a = 0; a < 3; ++a) {
+      if (g.dimension == 2 && a == 1) continue;
+      if (body.block.min[a] < g.domainMin[a] || body.block.max[a] > g.domainMax[a]) {
+        d.fail("max", fmt::format("fluid block '{}' reaches outside the domain along {} "
+                                  "(block [{}, {}], domain [{}, {}])",
+                                  name, axisName(a), body.block.min[a], body.block.max[a],
+                                  g.domainMin[a], g.domainMax[a]));
+      }
+    }
+    g.bodies.push_back(body);
+  }
+  for (std::size_t i = 0; i < g.bodies.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (g.bodies[i].name == g.bodies[j].name) {
+        dict.fail("", fmt::format("body name '{}' is used twice: names must be unique", g.bodies[i].name));
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace sph::geometry

@@ -1,0 +1,117 @@
+#include "geometry/preProcessRun.h"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "core/arguments.h"
+#include "core/dictionary.h"
+#include "core/errors.h"
+#include "core/log.h"
+#include "geometry/particleGenerator.h"
+#include "geometry/preProcessDict.h"
+#include "io/timeDirectories.h"
+#include "models/fluidProperties.h"
+
+namespace fs = std::filesystem;
+
+namespace sph {
+
+namespace {
+
+const char* kindName(geometry::BodyKind k) {
+  switch (k) {
+    case geometry::BodyKind::fluid: return "fluid";
+    case geometry::BodyKind::fixedWall: return "fixed boundary";
+    case geometry::BodyKind::movingWall: return "moving boundary";
+  }
+  return "";
+}
+
+// The 0 directory through the same crash-safe path as the solver's writes.
+void writeInitialState(const fs::path& caseDir, const io::ParticleFileData& data) {
+  io::StagedDirectory staged(caseDir / "0");
+  io::writeParticles(staged.path() / "particles.vtp", data);
+  fs::create_directories(staged.path() / "uniform");
+  io::writeFileAtomically(staged.path() / "uniform" / "time",
+                          "# written by preProcess\nvalue: 0\nname: \"0\"\nindex: 0\ndeltaT: 0\n");
+  staged.commit();
+  io::writePvd(caseDir);
+}
+
+}  // namespace
+
+int preProcessMain(int argc, char** argv) {
+  try {
+    io::captureVtkErrors();
+    const Arguments args(argc, argv, "preProcess",
+                         "Generates the initial particles of a case from system/preProcessDict "
+                         "(and constant/fluidProperties) into 0/particles.vtp.");
+    if (args.helpRequested()) {
+      fmt::print("{}", args.usage());
+      return exitCode::ok;
+    }
+    const fs::path caseDir = args.caseDir();
+    log::banner("preProcess", args.commandLine(), fs::absolute(caseDir).lexically_normal().string());
+
+    const Dictionary dict = Dictionary::read(caseDir / "system" / "preProcessDict");
+    const geometry::Geometry geometry = geometry::readPreProcessDict(dict);
+    geometry::checkBlocksAgainstWalls(geometry, dict.fileName());
+    const double H = geometry::referenceDepth(geometry);
+    const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
+    const FluidProperties fluid = readFluidProperties(fluidDict, H);
+    log::settings(dict.fileName(), dict.settings());
+    log::settings(fluidDict.fileName(), fluidDict.settings());
+    log::info("Speed of sound c0 = {:.6g} m/s ({}), B = {:.6g} Pa\n", fluid.c0, fluid.c0Origin,
+              fluid.equationOfState().B);
+
+    geometry::GenerationReport report;
+    io::ParticleFileData data =
+        geometry::generateParticles(geometry, fluid.equationOfState(), fluid.gravityMagnitude(), report);
+    if (std::count(data.kind.begin(), data.kind.end(), std::uint8_t{0}) == 0) {
+      throw InputError(fmt::format("{}: fluidBlocks: no fluid particle was made (blocks smaller "
+                                   "than dx or covered by walls)", dict.fileName()));
+    }
+
+    for (const auto& block : report.blocks) {
+      for (const auto& note : block.adjustments) log::info("Fluid block '{}': {}", block.name, note);
+      log::info("Fluid block '{}': {} particles, hydrostatic from surface z = {:.6g} m", block.name,
+                block.particles, block.surface);
+    }
+    log::info("Dropped {} fluid lattice points closer than 0.75 dx to a boundary particle, "
+              "{} boundary points shared by two plates", report.droppedNearBoundary,
+              report.duplicateBoundary);
+    log::info("\nBodies:");
+    for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
+      log::info("    body {:<3} {:<16} {:<16} {} particles", b, geometry.bodies[b].name,
+                kindName(geometry.bodies[b].kind), report.particlesPerBody[b]);
+    }
+    std::array<std::size_t, 3> perKind{};
+    for (auto k : data.kind) ++perKind[k];
+    log::info("Particles: {} total: {} fluid, {} fixed boundary, {} moving boundary", data.size(),
+              perKind[0], perKind[1], perKind[2]);
+    log::info("Mass per particle {:.6g} kg, h/dx set in system/sphSchemes\n",
+              data.mass.empty() ? 0.0 : data.mass.front());
+
+    const auto existing = io::listTimeDirectories(caseDir);
+    for (const auto& t : existing) {
+      if (t.value > 0.0) {
+        log::warning("the case already has time directories after 0 (e.g. {}): they belong to the "
+                     "old particles; run Allclean (or remove them) before sphFoam", t.name);
+        break;
+      }
+    }
+    writeInitialState(caseDir, data);
+    log::info("Wrote {}", (caseDir / "0" / "particles.vtp").string());
+    log::info("End");
+    return exitCode::ok;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "preProcess: error: {}\n", e.what());
+    return exitCode::badInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "preProcess: error: {}\n", e.what());
+    return exitCode::badInput;
+  }
+}
+
+}  // namespace sph

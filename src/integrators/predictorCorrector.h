@@ -1,0 +1,86 @@
+#pragma once
+// Predictor-corrector time scheme as in SPHysics (two force evaluations per step):
+//   predict a half step with the rates at t:      y* = y^n + dt/2 f(y^n)
+//   correct with the rates at the half step:      y^ = y^n + dt/2 f(y*)
+//   and extrapolate:                              y^(n+1) = 2 y^ - y^n
+// for position (velocity plus XSPH correction), velocity and density of fluid particles.
+// Boundary particles integrate density only (never below rho0); their positions and
+// velocities are prescribed.
+#include <algorithm>
+#include <vector>
+
+#include "models/interaction.h"
+#include "models/motion.h"
+#include "particles/particleSet.h"
+
+namespace sph {
+
+template <int Dim>
+class PredictorCorrector {
+ public:
+  static constexpr int evaluationsPerStep = 2;
+  static constexpr const char* name = "predictorCorrector";
+
+  // Advances p from t to t + dt. ratesNow are the rates at the current state (the evaluation
+  // that chose dt); evaluate(x, v, rho, rates) computes rates at the predicted state.
+  template <typename Evaluate>
+  void advance(ParticleSet<Dim>& p, const Rates<Dim>& ratesNow, double t, double dt,
+               const BoundaryKinematics<Dim>& boundaries, Evaluate&& evaluate) {
+    const std::size_t n = p.size();
+    xp_.resize(n);
+    vp_.resize(n);
+    rhop_.resize(n);
+    ratesHalf_.resize(n);
+    const double half = 0.5 * dt;
+    update(p, ratesNow, p.velocity, t, t + half, half, boundaries, xp_, vp_, rhop_, false);
+    evaluate(xp_, vp_, rhop_, ratesHalf_);
+    update(p, ratesHalf_, vp_, t, t + dt, half, boundaries, p.position, p.velocity, p.density,
+           true);
+  }
+
+ private:
+  // y_out = y^n + step f, or with extrapolate 2 (y^n + step f) - y^n. vAtRates is the velocity
+  // of the state the rates were taken at. Each particle reads and writes only its own entries,
+  // so the outputs may alias p's arrays.
+  static void update(const ParticleSet<Dim>& p, const Rates<Dim>& rates,
+                     const std::vector<Vec<Dim>>& vAtRates, double t0, double t1,
+                     double step, const BoundaryKinematics<Dim>& boundaries,
+                     std::vector<Vec<Dim>>& xOut, std::vector<Vec<Dim>>& vOut,
+                     std::vector<double>& rhoOut, bool extrapolate) {
+    const long n = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static)
+    for (long ii = 0; ii < n; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const double rhoHalf = p.density[i] + step * rates.densityRate[i];
+      if (p.kind[i] == Kind::fluid) {
+        const Vec<Dim> xHalf = p.position[i] + step * (vAtRates[i] + rates.xsph[i]);
+        const Vec<Dim> vHalf = p.velocity[i] + step * rates.acceleration[i];
+        if (extrapolate) {
+          xOut[i] = 2.0 * xHalf - p.position[i];
+          vOut[i] = 2.0 * vHalf - p.velocity[i];
+          rhoOut[i] = 2.0 * rhoHalf - p.density[i];
+        } else {
+          xOut[i] = xHalf;
+          vOut[i] = vHalf;
+          rhoOut[i] = rhoHalf;
+        }
+      } else {
+        const double rho = extrapolate ? 2.0 * rhoHalf - p.density[i] : rhoHalf;
+        rhoOut[i] = std::max(rho, boundaries.rho0);
+        if (const auto* motion = boundaries.motionOf(p.body[i])) {
+          xOut[i] = p.position[i] + (motion->displacement(t1) - motion->displacement(t0));
+          vOut[i] = motion->velocityAt(t1);
+        } else {
+          xOut[i] = p.position[i];
+          vOut[i].setZero();
+        }
+      }
+    }
+  }
+
+  std::vector<Vec<Dim>> xp_, vp_;
+  std::vector<double> rhop_;
+  Rates<Dim> ratesHalf_;
+};
+
+}  // namespace sph

@@ -1,0 +1,36 @@
+#pragma once
+// Stable time step of Monaghan & Kos (1999), as SPHysics uses it:
+//   dt = cfl min( min_i sqrt(h / |a_i|),  min_i h / (c_i + max_j |mu_ij|) ).
+// min is exact in floating point, so the result does not depend on the thread count.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "models/interaction.h"
+
+namespace sph {
+
+struct TimeStepLimits {
+  double force = std::numeric_limits<double>::infinity();    // min sqrt(h/|a|) over fluid
+  double acoustic = std::numeric_limits<double>::infinity(); // min h/(c + max mu)
+  double stable(double cfl) const { return cfl * std::min(force, acoustic); }
+};
+
+template <int Dim>
+TimeStepLimits timeStepLimits(const Rates<Dim>& rates, const double* soundSpeed, const Kind* kind,
+                              std::size_t n, double h) {
+  double maxAcc2 = 0.0, minAcoustic = std::numeric_limits<double>::infinity();
+  const long count = static_cast<long>(n);
+#pragma omp parallel for reduction(max : maxAcc2) reduction(min : minAcoustic)
+  for (long ii = 0; ii < count; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (kind[i] == Kind::fluid) maxAcc2 = std::max(maxAcc2, rates.acceleration[i].squaredNorm());
+    minAcoustic = std::min(minAcoustic, h / (soundSpeed[i] + rates.maxMu[i]));
+  }
+  TimeStepLimits limits;
+  if (maxAcc2 > 0.0) limits.force = std::sqrt(h / std::sqrt(maxAcc2));
+  limits.acoustic = minAcoustic;
+  return limits;
+}
+
+}  // namespace sph

@@ -1,0 +1,55 @@
+#pragma once
+// Between the solver's particle set (Dim-dimensional, any memory order) and the file's
+// dimension-independent record (3 components, id order).
+#include <functional>
+
+#include "io/particleFile.h"
+#include "particles/particleSet.h"
+
+namespace sph::io {
+
+template <int Dim>
+ParticleSet<Dim> toParticleSet(const ParticleFileData& data) {
+  ParticleSet<Dim> p;
+  p.resize(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    p.position[i] = fromXyz<Dim>(data.position[i]);
+    p.velocity[i] = fromXyz<Dim>(data.velocity[i]);
+    p.density[i] = data.density[i];
+    p.mass[i] = data.mass[i];
+    p.kind[i] = static_cast<Kind>(data.kind[i]);
+    p.body[i] = data.body[i];
+    p.id[i] = data.id[i];
+  }
+  return p;
+}
+
+// Fills the particle arrays of data (metadata is left as it is) in id order; pressure(rho)
+// gives the pressure column.
+template <int Dim>
+void fillParticleData(const ParticleSet<Dim>& p, const std::function<double(double)>& pressure,
+                      ParticleFileData& data) {
+  const auto order = p.idOrder();
+  const std::size_t n = order.size();
+  data.position.resize(n);
+  data.velocity.resize(n);
+  data.density.resize(n);
+  data.pressure.resize(n);
+  data.mass.resize(n);
+  data.kind.resize(n);
+  data.body.resize(n);
+  data.id.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order[k];
+    data.position[k] = toXyz<Dim>(p.position[i]);
+    data.velocity[k] = toXyz<Dim>(p.velocity[i]);
+    data.density[k] = p.density[i];
+    data.pressure[k] = pressure(p.density[i]);
+    data.mass[k] = p.mass[i];
+    data.kind[k] = static_cast<std::uint8_t>(p.kind[i]);
+    data.body[k] = p.body[i];
+    data.id[k] = p.id[i];
+  }
+}
+
+}  // namespace sph::io

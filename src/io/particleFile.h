@@ -1,0 +1,60 @@
+#pragma once
+// Reading and writing particles.vtp (VTK XML PolyData, one vertex per particle; DESIGN.md
+// section 5). The file is dimension independent: vectors have three components, 2D cases live in
+// the x-z plane with y = 0. Case-wide metadata travels as VTK field data so that a time
+// directory is self-contained (the solver needs nothing from preProcessDict).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph::io {
+
+using Vec3 = std::array<double, 3>;
+
+struct ParticleFileData {
+  // --- field data (case metadata) ---
+  int dimension = 2;             // 2 or 3
+  double dx = 0;                 // particle spacing (m)
+  Vec3 domainMin{}, domainMax{};  // case domain (m)
+  double referenceDepth = 0;     // deepest water column at preProcess time (m), for c0 = coef sqrt(gH)
+  double bedLevel = 0;           // z of the channel bed (m), for post-processing heights
+  double time = 0;               // written as TimeValue (ParaView reads it)
+  std::vector<std::string> bodyNames;  // body id -> name (index = body id)
+
+  // --- point data, one entry per particle ---
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  std::vector<double> density;
+  std::vector<double> pressure;
+  std::vector<double> mass;
+  std::vector<std::uint8_t> kind;  // 0 fluid, 1 fixed boundary, 2 moving boundary
+  std::vector<std::int32_t> body;
+  std::vector<std::int64_t> id;
+
+  std::size_t size() const { return position.size(); }
+};
+
+struct WriteOptions {
+  bool binary = true;        // appended raw binary (float64 state); false: ascii
+  bool compressed = false;   // zlib compression of the appended data
+};
+
+// Writes the particles to file (overwriting it). Particles are written in the order given;
+// callers pass them in id order. Throws InputError naming the file if it cannot be written.
+void writeParticles(const std::filesystem::path& file, const ParticleFileData& data,
+                    const WriteOptions& options = {});
+
+// Reads and validates a particles.vtp: it must exist and parse, carry every point array above
+// with the right number of components and tuples, finite values, kinds in {0,1,2}, unique ids,
+// and the field data. Particles are returned sorted by id. Any problem is an InputError with
+// one line naming the file and what is wrong ("... array 'density' missing", "... NaN in
+// 'velocity' of particle id 17").
+ParticleFileData readParticles(const std::filesystem::path& file);
+
+// Installs (once per process) a vtkOutputWindow that turns VTK error messages into collected
+// text instead of printing to stderr, so that they can be reported as one-line errors.
+void captureVtkErrors();
+
+}  // namespace sph::io

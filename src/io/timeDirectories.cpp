@@ -1,0 +1,215 @@
+// Time directories, particles.pvd and crash-safe writing (DESIGN.md sections 2, 5 and 6).
+#include "io/timeDirectories.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+
+#include "core/errors.h"
+
+namespace sph::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string writeError(const fs::path& path, const std::string& reason) {
+  return fmt::format("cannot write '{}': {}", path.string(), reason);
+}
+
+std::string writeError(const fs::path& path, int error) {
+  return writeError(path, std::generic_category().message(error));
+}
+
+fs::path withSuffix(const fs::path& path, const char* suffix) {
+  fs::path result = path;
+  result += suffix;
+  return result;
+}
+
+// The directory that holds `path` (for fsyncing the directory entry of a rename).
+fs::path parentOf(const fs::path& path) {
+  fs::path parent = path.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+// fsync of a file or directory; what is durable after a crash is only what was fsynced.
+void syncPath(const fs::path& path, bool directory) {
+  const int fd = ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
+  if (fd < 0) throw InputError(writeError(path, errno));
+  int result;
+  do result = ::fsync(fd);
+  while (result != 0 && errno == EINTR);
+  const int error = errno;
+  ::close(fd);
+  // Some file systems cannot fsync a directory (EINVAL); nothing more can be done there.
+  if (result != 0 && !(directory && error == EINVAL)) throw InputError(writeError(path, error));
+}
+
+void writeAll(int fd, const fs::path& file, const std::string& text) {
+  const char* data = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(writeError(file, errno));
+    }
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+}
+
+// A whole directory name that is a finite number ("0.05", "1e-05"); std::from_chars accepts no
+// leading whitespace or '+', and a partial parse ("0.1.tmp") is rejected by the end check.
+bool parseTimeName(const std::string& name, double& value) {
+  if (name.empty()) return false;
+  const char* end = name.data() + name.size();
+  auto [stop, error] = std::from_chars(name.data(), end, value);
+  return error == std::errc() && stop == end && std::isfinite(value);
+}
+
+}  // namespace
+
+std::string timeName(double time, int precision) {
+  if (!std::isfinite(time))
+    throw std::invalid_argument(fmt::format("time {} has no directory name", time));
+  if (time == 0) time = 0;  // -0 would give "-0"
+  return fmt::format("{:.{}g}", time, std::clamp(precision, 1, 17));
+}
+
+std::vector<TimeDirectory> listTimeDirectories(const fs::path& caseDir) {
+  std::vector<TimeDirectory> result;
+  std::error_code ec;
+  fs::directory_iterator it(caseDir, ec);
+  if (ec)
+    throw InputError(fmt::format("cannot list time directories of '{}': {}", caseDir.string(),
+                                 ec.message()));
+  for (const fs::directory_entry& entry : it) {
+    std::string name = entry.path().filename().string();
+    double value;
+    std::error_code typeError;
+    if (parseTimeName(name, value) && entry.is_directory(typeError))
+      result.push_back({value, std::move(name)});
+  }
+  // Ties ("0.1" and "0.10") ordered by name so that the listing is reproducible.
+  std::sort(result.begin(), result.end(), [](const TimeDirectory& a, const TimeDirectory& b) {
+    return a.value != b.value ? a.value < b.value : a.name < b.name;
+  });
+  return result;
+}
+
+void writePvd(const fs::path& caseDir) {
+  std::string text =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
+  for (const TimeDirectory& time : listTimeDirectories(caseDir)) {
+    std::error_code ec;
+    if (!fs::is_regular_file(caseDir / time.name / "particles.vtp", ec)) continue;
+    // 17 digits: ParaView's time is then exactly the solver's time.
+    text += fmt::format(
+        "    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}/particles.vtp\"/>\n",
+        time.value, time.name);
+  }
+  text +=
+      "  </Collection>\n"
+      "</VTKFile>\n";
+  writeFileAtomically(caseDir / "particles.pvd", text);
+}
+
+void writeFileAtomically(const fs::path& file, const std::string& text) {
+  const fs::path temporary = withSuffix(file, ".tmp");
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(writeError(file, errno));
+  try {
+    writeAll(fd, file, text);
+    int result;
+    do result = ::fsync(fd);
+    while (result != 0 && errno == EINTR);
+    if (result != 0) throw InputError(writeError(file, errno));
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    throw;
+  }
+  // close() can report a delayed write error (NFS), so it counts too.
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    throw InputError(writeError(file, error));
+  }
+  if (::rename(temporary.c_str(), file.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    throw InputError(writeError(file, error));
+  }
+  syncPath(parentOf(file), true);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+StagedDirectory::StagedDirectory(fs::path finalPath) : final_(std::move(finalPath)) {
+  if (!final_.has_filename()) final_ = final_.parent_path();  // "0.1/" -> "0.1"
+  temporary_ = withSuffix(final_, ".tmp");
+  std::error_code ec;
+  // A stale "<final>.tmp" is what a crash leaves behind; it is never worth keeping.
+  fs::remove_all(temporary_, ec);
+  if (ec) throw InputError(writeError(temporary_, ec.message()));
+  fs::create_directories(temporary_, ec);
+  if (ec) throw InputError(writeError(temporary_, ec.message()));
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(temporary_, ec);  // best effort: a destructor must not throw
+}
+
+void StagedDirectory::commit() {
+  if (committed_) return;
+  std::error_code ec;
+
+  // Make the contents durable before the rename publishes them.
+  for (fs::recursive_directory_iterator it(temporary_, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::file_status status = it->symlink_status(ec);
+    if (ec) break;
+    if (fs::is_regular_file(status))
+      syncPath(it->path(), false);
+    else if (fs::is_directory(status))
+      syncPath(it->path(), true);
+  }
+  if (ec) throw InputError(writeError(temporary_, ec.message()));
+  syncPath(temporary_, true);
+
+  // Replace an existing directory: it is moved aside first because rename() cannot replace a
+  // non-empty directory.
+  const fs::path old = withSuffix(final_, ".old");
+  const bool replacing = fs::exists(fs::symlink_status(final_, ec));
+  if (replacing) {
+    fs::remove_all(old, ec);
+    if (ec) throw InputError(writeError(old, ec.message()));
+    fs::rename(final_, old, ec);
+    if (ec) throw InputError(writeError(final_, ec.message()));
+  }
+  fs::rename(temporary_, final_, ec);
+  if (ec) {
+    const std::string reason = ec.message();
+    if (replacing) fs::rename(old, final_, ec);  // put the previous directory back
+    throw InputError(writeError(final_, reason));
+  }
+  committed_ = true;
+  // The new directory is in place; a leftover "<final>.old" is not a time directory and the
+  // next commit of this name removes it, so a failure here is not worth failing the run for.
+  if (replacing) fs::remove_all(old, ec);
+  syncPath(parentOf(final_), true);
+}
+
+}  // namespace sph::io

@@ -1,0 +1,2 @@
+add_library(sphKernels INTERFACE)
+target_link_libraries(sphKernels INTERFACE sphCore)

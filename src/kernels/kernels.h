@@ -1,0 +1,83 @@
+#pragma once
+// Smoothing kernels with support 2h. Each provides W(r) and gradFactor(r) = (dW/dr)/r, so that
+// grad_i W_ij = x_ij * gradFactor(r_ij): no division by r in the pair loop and no special
+// case at r = 0.
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+template <int Dim>
+struct CubicSpline {
+  static constexpr const char* name = "cubicSpline";
+  double h, support, support2, norm, gradNorm;
+
+  explicit CubicSpline(double smoothingLength)
+      : h(smoothingLength),
+        support(2.0 * h),
+        support2(support * support),
+        // Monaghan & Lattanzio: 10/(7 pi h^2) in 2D, 1/(pi h^3) in 3D.
+        norm(Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h)
+                      : 1.0 / (std::numbers::pi * h * h * h)),
+        gradNorm(norm / (h * h)) {}
+
+  double W(double r) const {
+    const double q = r / h;
+    if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return norm * 0.25 * t * t * t;
+    }
+    return 0.0;
+  }
+
+  double gradFactor(double r) const {
+    const double q = r / h;
+    if (q < 1.0) return gradNorm * (-3.0 + 2.25 * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -gradNorm * 0.75 * t * t / q;
+    }
+    return 0.0;
+  }
+};
+
+template <int Dim>
+struct WendlandC2 {
+  static constexpr const char* name = "wendlandC2";
+  double h, support, support2, norm, gradNorm;
+
+  explicit WendlandC2(double smoothingLength)
+      : h(smoothingLength),
+        support(2.0 * h),
+        support2(support * support),
+        // 7/(4 pi h^2) in 2D, 21/(16 pi h^3) in 3D (Wendland 1995, support 2h).
+        norm(Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
+                      : 21.0 / (16.0 * std::numbers::pi * h * h * h)),
+        gradNorm(norm / (h * h)) {}
+
+  double W(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    const double t2 = t * t;
+    return norm * t2 * t2 * (2.0 * q + 1.0);
+  }
+
+  double gradFactor(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * gradNorm * t * t * t;
+  }
+};
+
+enum class KernelType { cubicSpline, wendlandC2 };
+
+inline const std::vector<std::string>& kernelNames() {
+  static const std::vector<std::string> names{"cubicSpline", "wendlandC2"};
+  return names;
+}
+
+}  // namespace sph

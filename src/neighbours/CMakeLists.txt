@@ -1,0 +1,2 @@
+add_library(sphNeighbours INTERFACE)
+target_link_libraries(sphNeighbours INTERFACE sphCore)

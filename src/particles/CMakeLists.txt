@@ -1,0 +1,2 @@
+add_library(sphParticles INTERFACE)
+target_link_libraries(sphParticles INTERFACE sphCore)

@@ -1,0 +1,63 @@
+#include "solver/caseState.h"
+
+#include <fmt/format.h>
+
+#include "core/dictionary.h"
+#include "core/errors.h"
+#include "io/timeDirectories.h"
+
+namespace sph {
+
+namespace {
+
+std::string uniformTimeText(const TimeState& t, const std::string& name) {
+  return fmt::format(
+      "# written by sphFoam: the exact state of the time loop at this time\n"
+      "value: {:.17g}\nname: \"{}\"\nindex: {}\ndeltaT: {:.17g}\n",
+      t.value, name, t.index, t.deltaT);
+}
+
+void writeStateFiles(const std::filesystem::path& dir, const io::ParticleFileData& data,
+                     const TimeState& time, const std::string& name, const WriteSettings& settings) {
+  io::writeParticles(dir / "particles.vtp", data, settings.file);
+  std::filesystem::create_directories(dir / "uniform");
+  io::writeFileAtomically(dir / "uniform" / "time", uniformTimeText(time, name));
+}
+
+}  // namespace
+
+std::string writeTimeDirectory(const std::filesystem::path& caseDir, const io::ParticleFileData& data,
+                               const TimeState& time, const WriteSettings& settings) {
+  const std::string name = io::timeName(time.value, settings.timePrecision);
+  io::StagedDirectory staged(caseDir / name);
+  writeStateFiles(staged.path(), data, time, name, settings);
+  staged.commit();
+  io::writePvd(caseDir);
+  return name;
+}
+
+std::filesystem::path writeFailedState(const std::filesystem::path& caseDir,
+                                       const io::ParticleFileData& data, const TimeState& time,
+                                       const WriteSettings& settings) {
+  const std::string name = io::timeName(time.value, settings.timePrecision);
+  const auto dir = caseDir / (name + ".failed");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  writeStateFiles(dir, data, time, name, settings);
+  return dir;
+}
+
+TimeState readTimeState(const std::filesystem::path& timeDir, double directoryValue) {
+  TimeState t;
+  t.value = directoryValue;
+  const auto file = timeDir / "uniform" / "time";
+  if (!std::filesystem::exists(file)) return t;
+  const Dictionary dict = Dictionary::read(file);
+  dict.allowOnly({"value", "name", "index", "deltaT"});
+  t.value = dict.scalar("value", Bounds::nonNegative());
+  t.index = dict.integer("index", 0, 0, std::numeric_limits<long>::max());
+  t.deltaT = dict.scalar("deltaT", 0.0, Bounds::nonNegative());
+  return t;
+}
+
+}  // namespace sph

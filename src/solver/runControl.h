@@ -1,0 +1,34 @@
+#pragma once
+// system/controlDict: start and stop, time step control, writing (OpenFOAM's keys).
+#include <string>
+
+#include "core/dictionary.h"
+
+namespace sph {
+
+struct RunControl {
+  enum class StartFrom { startTime, firstTime, latestTime };
+  enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
+  enum class WriteControl { timeStep, runTime, adjustableRunTime };
+
+  StartFrom startFrom = StartFrom::latestTime;
+  double startTime = 0.0;
+  StopAt stopAt = StopAt::endTime;
+  double endTime = 0.0;
+  double deltaT = 1e-4;
+  bool adjustTimeStep = true;
+  double cflNumber = 0.2;
+  double maxDeltaT = 1.0;
+  WriteControl writeControl = WriteControl::adjustableRunTime;
+  double writeInterval = 0.0;  // seconds, or steps for timeStep
+  int purgeWrite = 0;
+  bool binary = true;
+  int writePrecision = 17;
+  int timePrecision = 6;
+  bool compression = false;
+  bool runTimeModifiable = true;
+};
+
+RunControl readRunControl(const Dictionary& dict);
+
+}  // namespace sph

@@ -1,0 +1,205 @@
+#pragma once
+// The physics of one run: the particle state, the selected models and the time scheme. The
+// time loop (run control, writing, signals) drives it through evaluate() and advance().
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "core/domain.h"
+#include "integrators/predictorCorrector.h"
+#include "integrators/timeStep.h"
+#include "models/fluidProperties.h"
+#include "models/interaction.h"
+#include "models/modelSettings.h"
+#include "models/motion.h"
+#include "models/shepard.h"
+#include "models/tait.h"
+#include "neighbours/cellList.h"
+#include "particles/particleSet.h"
+
+namespace sph {
+
+template <int Dim>
+struct SimulationSetup {
+  ModelSettings models;
+  FluidProperties fluid;
+  Domain<Dim> domain;
+  double dx = 0.0;
+  BoundaryKinematics<Dim> boundaries;
+};
+
+template <int Dim>
+class Simulation {
+ public:
+  using Integrator = PredictorCorrector<Dim>;
+  static constexpr int reorderInterval = 16;  // steps between memory reorders by cell
+
+  Simulation(SimulationSetup<Dim> setup, ParticleSet<Dim> particles, double time, long stepIndex)
+      : setup_(std::move(setup)),
+        particles_(std::move(particles)),
+        eos_(setup_.fluid.equationOfState()),
+        h_(setup_.models.hdx * setup_.dx),
+        cells_(setup_.domain, 2.0 * h_),
+        rates_(selectRates<Dim>(setup_.models)),
+        shepard_(selectShepard<Dim>(setup_.models)),
+        time_(time),
+        stepIndex_(stepIndex) {
+    const auto g = setup_.fluid.g;
+    gravity_ = fromXyz<Dim>({g[0], g[1], g[2]});
+    coefficients_ = {h_, setup_.models.alpha, setup_.models.beta, setup_.models.xsphEpsilon};
+    setup_.boundaries.rho0 = setup_.fluid.rho0;
+    // Boundary velocities follow the prescribed motion at the current time.
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (particles_.kind[i] == Kind::fluid) continue;
+      const auto* motion = setup_.boundaries.motionOf(particles_.body[i]);
+      particles_.velocity[i] = motion ? motion->velocityAt(time_) : Vec<Dim>::Zero();
+    }
+    ratesNow_.resize(particles_.size());
+  }
+
+  // First half of a step: the rates at the current state; returns the stable time step.
+  TimeStepLimits evaluate() {
+    if (stepIndex_ % reorderInterval == 0) reorderByCell();
+    evaluateAt(particles_.position, particles_.velocity, particles_.density, ratesNow_);
+    return timeStepLimits(ratesNow_, soundSpeed_.data(), particles_.kind.data(), particles_.size(), h_);
+  }
+
+  // Second half: advances by dt with the rates of evaluate(). The state before the step is kept
+  // (previousState) so that a breakdown can still write the last good state.
+  void advance(double dt) {
+    previous_.position = particles_.position;  // copy-assignment reuses the storage
+    previous_.velocity = particles_.velocity;
+    previous_.density = particles_.density;
+    previous_.time = time_;
+    previous_.stepIndex = stepIndex_;
+    integrator_.advance(particles_, ratesNow_, time_, dt, setup_.boundaries,
+                        [this](const auto& x, const auto& v, const auto& rho, Rates<Dim>& rates) {
+                          evaluateAt(x, v, rho, rates);
+                        });
+    for (auto& x : particles_.position) setup_.domain.wrap(x);
+    time_ += dt;
+    ++stepIndex_;
+    if (setup_.models.shepard && stepIndex_ % setup_.models.shepardInterval == 0) {
+      cells_.build(particles_.position, particles_.id);
+      shepard_(particles_, cells_, h_, filtered_);
+      particles_.density.swap(filtered_);
+    }
+  }
+
+  // Sets the time exactly (used to land on write times without accumulated round-off).
+  void setTime(double t) { time_ = t; }
+
+  // "" if the state is sound, else what broke: non-finite values, density outside the limits,
+  // a fluid particle outside the domain.
+  std::string breakdown() const {
+    const double lo = setup_.models.densityMin * eos_.rho0, hi = setup_.models.densityMax * eos_.rho0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      const double rho = particles_.density[i];
+      if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
+          !std::isfinite(rho)) {
+        return fmt::format("non-finite state of particle id {}", particles_.id[i]);
+      }
+      if (rho < lo || rho > hi) {
+        return fmt::format("density {:.6g} of particle id {} outside [{:.6g}, {:.6g}] kg/m^3 "
+                           "(densityLimits in system/sphSchemes)",
+                           rho, particles_.id[i], lo, hi);
+      }
+      if (particles_.kind[i] == Kind::fluid && !setup_.domain.contains(particles_.position[i])) {
+        return fmt::format("fluid particle id {} left the domain", particles_.id[i]);
+      }
+    }
+    return "";
+  }
+
+  double maxFluidSpeed() const {
+    double v2 = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (particles_.kind[i] == Kind::fluid) v2 = std::max(v2, particles_.velocity[i].squaredNorm());
+    }
+    return std::sqrt(v2);
+  }
+
+  std::pair<double, double> fluidDensityRange() const {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (particles_.kind[i] != Kind::fluid) continue;
+      lo = std::min(lo, particles_.density[i]);
+      hi = std::max(hi, particles_.density[i]);
+    }
+    return {lo, hi};
+  }
+
+  const ParticleSet<Dim>& particles() const { return particles_; }
+  // The state before the last step, with the rest of the particle data of now.
+  ParticleSet<Dim> previousState() const {
+    ParticleSet<Dim> p = particles_;
+    p.position = previous_.position;
+    p.velocity = previous_.velocity;
+    p.density = previous_.density;
+    return p;
+  }
+  double previousTime() const { return previous_.time; }
+  long previousStepIndex() const { return previous_.stepIndex; }
+
+  double time() const { return time_; }
+  long stepIndex() const { return stepIndex_; }
+  double smoothingLength() const { return h_; }
+  const Tait& equationOfState() const { return eos_; }
+  const SimulationSetup<Dim>& setup() const { return setup_; }
+
+ private:
+  struct SavedState {
+    std::vector<Vec<Dim>> position, velocity;
+    std::vector<double> density;
+    double time = 0.0;
+    long stepIndex = 0;
+  };
+
+  void reorderByCell() {
+    cells_.build(particles_.position, particles_.id);
+    particles_.reorder(cells_.sortedParticles());
+  }
+
+  void evaluateAt(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
+                  const std::vector<double>& rho, Rates<Dim>& rates) {
+    const std::size_t n = particles_.size();
+    cells_.build(x, particles_.id);
+    pressureOverRho2_.resize(n);
+    soundSpeed_.resize(n);
+    const long count = static_cast<long>(n);
+#pragma omp parallel for schedule(static)
+    for (long ii = 0; ii < count; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      pressureOverRho2_[i] = eos_.pressure(rho[i]) / (rho[i] * rho[i]);
+      soundSpeed_[i] = eos_.soundSpeed(rho[i]);
+    }
+    const InteractionInput<Dim> input{x.data(),          v.data(),
+                                      rho.data(),        particles_.mass.data(),
+                                      particles_.kind.data(), pressureOverRho2_.data(),
+                                      soundSpeed_.data(), n};
+    rates.resize(n);
+    rates_(input, cells_, coefficients_, gravity_, rates);
+  }
+
+  SimulationSetup<Dim> setup_;
+  ParticleSet<Dim> particles_;
+  Tait eos_;
+  double h_;
+  CellList<Dim> cells_;
+  RatesFunction<Dim> rates_;
+  ShepardFunction<Dim> shepard_;
+  Integrator integrator_;
+  InteractionCoefficients coefficients_{};
+  Vec<Dim> gravity_ = Vec<Dim>::Zero();
+  Rates<Dim> ratesNow_;
+  std::vector<double> pressureOverRho2_, soundSpeed_, filtered_;
+  SavedState previous_;
+  double time_;
+  long stepIndex_;
+};
+
+}  // namespace sph

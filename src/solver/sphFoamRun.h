@@ -1,0 +1,8 @@
+#pragma once
+// The sphFoam application: reads a case, runs the time loop, writes time directories.
+// Returns the process exit code (DESIGN.md section 6).
+namespace sph {
+
+int sphFoamMain(int argc, char** argv);
+
+}  // namespace sph

@@ -16,3 +16,21 @@ endfunction()
 
 sph_unit_test(dictionaryTest unit/dictionaryTest.cpp LIBS sphCore)
 sph_unit_test(particleFileTest unit/particleFileTest.cpp LIBS sphIo)
+sph_unit_test(kernelTest unit/kernelTest.cpp LIBS sphKernels)
+sph_unit_test(modelsTest unit/modelsTest.cpp LIBS sphModels)
+sph_unit_test(cellListTest unit/cellListTest.cpp LIBS sphNeighbours)
+
+# End-to-end case tests: run the applications on copies of the tutorials (label "case").
+function(sph_case_test name source)
+  add_executable(${name} case/${source})
+  target_link_libraries(${name} PRIVATE sphPostProcess sphIo yaml-cpp GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/case)
+  target_compile_definitions(${name} PRIVATE
+    SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(${name} preProcess sphFoam)
+  gtest_discover_tests(${name} PROPERTIES LABELS case TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sph_case_test(wetDamBreakTest wetDamBreakTest.cpp)
+sph_case_test(stillWaterTest stillWaterTest.cpp)
+sph_case_test(restartTest restartTest.cpp)

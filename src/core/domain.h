@@ -29,6 +29,7 @@ struct Domain {
       const double L = max[a] - min[a];
       while (p[a] >= max[a]) p[a] -= L;
       while (p[a] < min[a]) p[a] += L;
+      if (p[a] >= max[a]) p[a] = min[a];  // -tiny + L rounds to max: that is min
     }
   }
 };

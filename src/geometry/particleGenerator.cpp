@@ -41,9 +41,10 @@ class PointHash {
     std::size_t best = npos;
     double bestD2 = radius * radius;
     const auto c = coords(p);
-    for (long i = -1; i <= 1; ++i)
-      for (long j = -1; j <= 1; ++j)
-        for (long k = -1; k <= 1; ++k) {
+    const long reach = static_cast<long>(std::ceil(radius / cell_));
+    for (long i = -reach; i <= reach; ++i)
+      for (long j = -reach; j <= reach; ++j)
+        for (long k = -reach; k <= reach; ++k) {
           auto it = cells_.find(pack(c[0] + i, c[1] + j, c[2] + k));
           if (it == cells_.end()) continue;
           for (const auto& [q, index] : it->second) {

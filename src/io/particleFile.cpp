@@ -9,6 +9,8 @@
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
+#include <vtkLZ4DataCompressor.h>
+#include <vtkLZMADataCompressor.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -22,8 +24,10 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkZLibDataCompressor.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -50,6 +54,7 @@ namespace {
 struct VtkMessages {
   std::vector<std::string> errors;
   std::vector<std::string> warnings;
+  std::vector<std::string> pipeline;  // "algorithm failed" notes from the executive
 };
 
 // Per thread, so that two threads reading files do not see each other's errors.
@@ -88,7 +93,20 @@ class CapturingOutputWindow : public vtkOutputWindow {
   static CapturingOutputWindow* New();
   vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
 
-  void DisplayErrorText(const char* text) override { record(vtkMessages.errors, text); }
+  void DisplayErrorText(const char* text) override {
+    // The executive adds "Algorithm X(0x..) returned failure for request: <dump of a
+    // vtkInformation>" after the algorithm's own error; only the request name is worth keeping.
+    std::string clean = text ? cleanVtkText(text) : std::string();
+    if (clean.starts_with("Algorithm ") && clean.find("returned failure") != std::string::npos) {
+      std::string algorithm = clean.substr(10, clean.find('(') - 10);
+      std::string request = "request";
+      if (auto at = clean.find("Request: "); at != std::string::npos)
+        request = clean.substr(at + 9, clean.find(' ', at + 9) - (at + 9));
+      record(vtkMessages.pipeline, fmt::format("{} failed in {}", algorithm, request).c_str());
+      return;
+    }
+    record(vtkMessages.errors, text);
+  }
   void DisplayWarningText(const char* text) override { record(vtkMessages.warnings, text); }
   void DisplayGenericWarningText(const char* text) override {
     record(vtkMessages.warnings, text);
@@ -118,11 +136,13 @@ class VtkMessageScope {
   VtkMessageScope(const VtkMessageScope&) = delete;
   VtkMessageScope& operator=(const VtkMessageScope&) = delete;
 
-  bool hasErrors() const { return !vtkMessages.errors.empty(); }
+  bool hasErrors() const { return !vtkMessages.errors.empty() || !vtkMessages.pipeline.empty(); }
 
-  // The first two errors (or warnings if there is no error); the rest repeats the cause.
+  // The first two errors (else warnings, else pipeline notes); the rest repeats the cause.
   std::string reason(const std::string& fallback) const {
-    const auto& list = vtkMessages.errors.empty() ? vtkMessages.warnings : vtkMessages.errors;
+    const auto& list = !vtkMessages.errors.empty()     ? vtkMessages.errors
+                       : !vtkMessages.warnings.empty() ? vtkMessages.warnings
+                                                       : vtkMessages.pipeline;
     if (list.empty()) return fallback;
     std::string text = list[0];
     if (list.size() > 1) text += "; " + list[1];
@@ -163,6 +183,7 @@ vtkSmartPointer<Array> namedArray(const char* name, int components, vtkIdType tu
 }
 
 vtkSmartPointer<vtkDoubleArray> vectorArray(const char* name, const std::vector<Vec3>& values) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));  // a vector of Vec3 is a packed double array
   auto array = namedArray<vtkDoubleArray>(name, 3, static_cast<vtkIdType>(values.size()));
   if (!values.empty())
     std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(Vec3));
@@ -434,11 +455,13 @@ struct ArrayLayout {
   std::string_view type;
   int size = 0;            // bytes per value
   std::int64_t values;     // tuples x components, -1 where the header does not say
-  bool ascii = false;
-  std::int64_t offset = -1;  // into the appended data
-  std::int64_t tokens = -1;  // number of ascii values found
-  std::int64_t lastValue = -1;  // last integer value (cell offsets), where it could be read
-  std::int64_t blockValues = -1;  // values the appended block holds
+  std::int64_t offset = -1;  // into the appended data; -1: ascii
+  std::int64_t count = -1;   // values actually stored (ascii tokens, block bytes / size)
+  std::int64_t lastValue = -1;  // last integer value, where it was read (cell offsets)
+  // Appended block geometry (file offsets), filled by the block check.
+  std::int64_t dataBegin = 0;
+  std::vector<std::uint64_t> packedSizes;  // compressed: bytes of each block
+  std::uint64_t blockSize = 0, lastBlockSize = 0, bytes = 0;
 };
 
 class LayoutCheck {
@@ -461,15 +484,20 @@ class LayoutCheck {
       if (*header != "UInt32" && *header != "UInt64") bad(fmt::format("header_type '{}'", *header));
       headerBytes = *header == "UInt64" ? 8 : 4;
     }
-    if (auto* compressor = root.attribute("compressor")) {
-      if (*compressor == "vtkZLibDataCompressor")
-        maxRatio = 1100;  // zlib cannot compress better than about 1032:1
-      else if (*compressor == "vtkLZ4DataCompressor")
+    if (auto* name = root.attribute("compressor")) {
+      // Ratio bounds: zlib cannot compress better than about 1032:1, LZ4 255:1.
+      if (*name == "vtkZLibDataCompressor") {
+        compressor = vtkSmartPointer<vtkZLibDataCompressor>::New();
+        maxRatio = 1100;
+      } else if (*name == "vtkLZ4DataCompressor") {
+        compressor = vtkSmartPointer<vtkLZ4DataCompressor>::New();
         maxRatio = 300;
-      else if (*compressor == "vtkLZMADataCompressor")
+      } else if (*name == "vtkLZMADataCompressor") {
+        compressor = vtkSmartPointer<vtkLZMADataCompressor>::New();
         maxRatio = 20000;
-      else
-        bad(fmt::format("unknown compressor '{}'", *compressor));
+      } else {
+        bad(fmt::format("unknown compressor '{}'", *name));
+      }
       compressed = true;
     }
 
@@ -497,6 +525,7 @@ class LayoutCheck {
   int headerBytes = 4;
   bool compressed = false;
   std::int64_t maxRatio = 1;
+  vtkSmartPointer<vtkDataCompressor> compressor;
   bool appended = false;
   std::vector<ArrayLayout> arrays;
   // Index pairs (offsets, connectivity) into `arrays`, one per cell block.
@@ -591,6 +620,7 @@ class LayoutCheck {
     array.where = name ? fmt::format("{} '{}'", context, *name) : context;
     if (element.name != "DataArray" && element.name != "Array")
       bad(fmt::format("unexpected <{}> among the {}", element.name, context));
+    if (name == nullptr && context != "points") bad(fmt::format("{} without a Name", context));
     const std::string_view* type = element.attribute("type");
     if (type == nullptr) bad(fmt::format("{} has no type", array.where));
     array.type = *type;
@@ -625,7 +655,6 @@ class LayoutCheck {
       for (std::string_view text : element.text)
         if (!allSpace(text)) bad(fmt::format("{} is appended but has inline data", array.where));
     } else if (*format == "ascii") {
-      array.ascii = true;
       countTokens(element, array);
     } else if (*format == "binary") {
       bad(fmt::format("{} is base64 inline binary, which is not supported", array.where));
@@ -639,7 +668,7 @@ class LayoutCheck {
   }
 
   void countTokens(const XmlElement& element, ArrayLayout& array) const {
-    std::int64_t tokens = 0;
+    std::int64_t tokens = 0, zeros = 0;
     std::string_view last;
     for (std::string_view text : element.text) {
       std::size_t i = 0;
@@ -647,25 +676,26 @@ class LayoutCheck {
         while (i < text.size() && isSpace(text[i])) ++i;
         const std::size_t start = i;
         while (i < text.size() && !isSpace(text[i])) ++i;
-        if (i > start) {
-          ++tokens;
-          last = text.substr(start, i - start);
-        }
+        if (i == start) continue;
+        ++tokens;
+        last = text.substr(start, i - start);
+        if (last == "0") ++zeros;
       }
     }
-    array.tokens = tokens;
+    array.count = tokens;
     if (array.type == "String") {
-      // Strings are written as character codes, each string ended by a 0.
-      if (array.values >= 0 && tokens < array.values)
-        bad(fmt::format("{} holds too few characters", array.where));
+      // Strings are written as character codes, each ended by a 0. VTK stores one string per 0
+      // without checking that there is room for it.
+      if (zeros != array.values || (tokens > 0 && last != "0"))
+        bad(fmt::format("{} holds {} strings, expected {}", array.where, zeros, array.values));
       return;
     }
     if (array.values >= 0 && tokens != array.values)
       bad(fmt::format("{} has {} values, expected {}", array.where, tokens, array.values));
-    array.blockValues = tokens;
     std::int64_t value;
     auto [end, error] = std::from_chars(last.data(), last.data() + last.size(), value);
-    if (!last.empty() && error == std::errc() && end == last.data() + last.size()) array.lastValue = value;
+    if (!last.empty() && error == std::errc() && end == last.data() + last.size())
+      array.lastValue = value;
   }
 
   void checkInformationKey(const XmlElement& key, const std::string& where) const {
@@ -714,6 +744,7 @@ class ParticleFileCheck {
 
  private:
   std::string readAt(std::int64_t offset, std::int64_t length) {
+    if (offset < 0 || length < 0 || offset + length > size_) bad("read past the end of the file");
     std::string bytes(static_cast<std::size_t>(length), '\0');
     in_.clear();
     in_.seekg(offset);
@@ -722,14 +753,16 @@ class ParticleFileCheck {
     return bytes;
   }
 
-  std::uint64_t word(std::int64_t offset, int bytes, bool bigEndian) {
-    const std::string raw = readAt(offset, bytes);
+  std::uint64_t word(std::string_view raw) const {
     std::uint64_t value = 0;
-    for (int i = 0; i < bytes; ++i) {
-      const auto byte = static_cast<unsigned char>(raw[static_cast<std::size_t>(bigEndian ? i : bytes - 1 - i)]);
-      value = value << 8 | byte;
-    }
+    const std::size_t n = raw.size();
+    for (std::size_t i = 0; i < n; ++i)
+      value = value << 8 | static_cast<unsigned char>(raw[bigEndian_ ? i : n - 1 - i]);
     return value;
+  }
+
+  std::uint64_t wordAt(std::int64_t offset, std::int64_t bytes) {
+    return word(readAt(offset, bytes));
   }
 
   void check() {
@@ -739,7 +772,6 @@ class ParticleFileCheck {
     std::string header;
     std::size_t marker = std::string::npos;
     constexpr std::int64_t chunk = 1 << 20;
-    in_.seekg(0);
     for (std::int64_t done = 0; done < size_ && marker == std::string::npos;) {
       const std::int64_t length = std::min(chunk, size_ - done);
       header += readAt(done, length);
@@ -755,25 +787,28 @@ class ParticleFileCheck {
     const std::int64_t dataStart = appended ? static_cast<std::int64_t>(marker) + 1 : 0;
     if (appended) header.resize(marker);
 
-    std::string_view start = trim(header.starts_with("\xEF\xBB\xBF") ? std::string_view(header).substr(3) : std::string_view(header));
+    std::string_view start = header;
+    if (start.starts_with("\xEF\xBB\xBF")) start.remove_prefix(3);
+    start = trim(start);
     if (!start.starts_with("<?xml") && !start.starts_with("<VTKFile") && !start.starts_with("<!--"))
       bad("not a VTK XML file");
 
-    // The end: "</AppendedData> </VTKFile>" after raw data; a file cut short lacks it, and VTK
-    // never reads that far, so this is the one place truncation of the data shows.
+    // The end: "</AppendedData> </VTKFile>" after raw data. A file cut short lacks it, and VTK
+    // never reads that far, so this is where a truncated file shows.
     std::int64_t dataEnd = size_;
     {
       const std::int64_t tailLength = std::min<std::int64_t>(size_ - dataStart, 256);
-      std::string tail = readAt(size_ - tailLength, tailLength);
-      std::string_view rest = trim(tail);
+      const std::string tail = readAt(size_ - tailLength, tailLength);
+      std::string_view rest = tail;
+      while (!rest.empty() && isSpace(rest.back())) rest.remove_suffix(1);
       if (!rest.ends_with("</VTKFile>")) bad("missing </VTKFile> at the end");
       if (appended) {
         rest.remove_suffix(std::string_view("</VTKFile>").size());
         while (!rest.empty() && isSpace(rest.back())) rest.remove_suffix(1);
         if (!rest.ends_with("</AppendedData>")) bad("missing </AppendedData> at the end");
         rest.remove_suffix(std::string_view("</AppendedData>").size());
-        // Not trimmed: the last data bytes may well be whitespace characters.
-        dataEnd = size_ - tailLength + static_cast<std::int64_t>(rest.data() + rest.size() - tail.data());
+        // Not trimmed further: the last data bytes may well be whitespace characters.
+        dataEnd = size_ - tailLength + static_cast<std::int64_t>(rest.size());
       }
     }
 
@@ -781,82 +816,121 @@ class ParticleFileCheck {
     LayoutCheck layout(elements, size_);
     layout.run();
     if (layout.appended != appended) bad("malformed <AppendedData>");
+    bigEndian_ = layout.bigEndian;
 
-    for (ArrayLayout& array : layout.arrays)
-      if (array.offset >= 0) checkBlock(array, layout, dataStart, dataEnd);
+    for (ArrayLayout& array : layout.arrays) {
+      if (array.offset < 0) continue;
+      checkBlock(array, layout, dataStart, dataEnd);
+      // VTK stores one string per 0 byte without checking that there is room for it.
+      if (array.type == "String") {
+        const std::string bytes = blockBytes(array, layout, 0, array.bytes);
+        const auto zeros = std::count(bytes.begin(), bytes.end(), '\0');
+        if (zeros != array.values || (!bytes.empty() && bytes.back() != '\0'))
+          bad(fmt::format("{} holds {} strings, expected {}", array.where, zeros, array.values));
+      }
+    }
 
     // VTK sizes the connectivity by the last cell offset before it reads it.
     for (const auto& [o, c] : layout.cellArrays) {
       ArrayLayout& offsets = layout.arrays[o];
       const ArrayLayout& connectivity = layout.arrays[c];
-      if (offsets.offset >= 0 && !layout.compressed && offsets.values > 0) {
-        const std::int64_t at = dataStart + offsets.offset + layout.headerBytes +
-                                (offsets.values - 1) * offsets.size;
-        const std::uint64_t raw = word(at, offsets.size, layout.bigEndian);
-        offsets.lastValue = static_cast<std::int64_t>(raw & (std::uint64_t(-1) >> (64 - 8 * offsets.size)));
-        if (offsets.type.starts_with("Int") && (raw >> (8 * offsets.size - 1) & 1)) offsets.lastValue = -1;
+      if (offsets.values == 0) continue;
+      if (offsets.offset >= 0) {
+        const auto size = static_cast<std::uint64_t>(offsets.size);
+        const std::uint64_t raw = word(blockBytes(offsets, layout, offsets.bytes - size, size));
+        const bool negative = offsets.type.starts_with("Int") && (raw >> (8 * size - 1) & 1);
+        offsets.lastValue = negative ? -1 : static_cast<std::int64_t>(raw);
       }
-      if (offsets.lastValue >= 0 && connectivity.blockValues >= 0 &&
-          offsets.lastValue != connectivity.blockValues)
+      if (offsets.lastValue != connectivity.count)
         bad(fmt::format("{} ends at {} but the connectivity holds {} values", offsets.where,
-                        offsets.lastValue, connectivity.blockValues));
-      if (offsets.values > 0 && offsets.lastValue < 0 && !layout.compressed)
-        bad(fmt::format("{} has a negative or unreadable last value", offsets.where));
+                        offsets.lastValue, connectivity.count));
     }
   }
 
-  // The block of one appended array: [size][bytes] raw, or [blocks][block size][last block size]
-  // [compressed sizes...][bytes] compressed; every byte must lie inside the appended data.
+  // The block of one appended array: [bytes][data] raw, or [blocks][block size][last block size]
+  // [compressed size of each block][data] compressed. Every byte must lie inside the appended
+  // data, and the size must be what the header promises.
   void checkBlock(ArrayLayout& array, const LayoutCheck& layout, std::int64_t dataStart,
                   std::int64_t dataEnd) {
     const std::int64_t h = layout.headerBytes;
     const std::int64_t begin = dataStart + array.offset;
     const std::int64_t room = dataEnd - begin;
     auto past = [&] { bad(fmt::format("{} runs past the end of the data", array.where)); };
-    const std::uint64_t expected = array.values >= 0 && array.type != "String"
-                                       ? static_cast<std::uint64_t>(array.values) *
-                                             static_cast<std::uint64_t>(array.size)
-                                       : std::uint64_t(-1);
-    std::uint64_t bytes;
     if (!layout.compressed) {
       if (room < h) past();
-      bytes = word(begin, static_cast<int>(h), layout.bigEndian);
-      if (bytes > static_cast<std::uint64_t>(room - h)) past();
+      array.bytes = wordAt(begin, h);
+      if (array.bytes > static_cast<std::uint64_t>(room - h)) past();
+      array.dataBegin = begin + h;
     } else {
       if (room < 3 * h) past();
-      const std::uint64_t blocks = word(begin, static_cast<int>(h), layout.bigEndian);
-      const std::uint64_t blockSize = word(begin + h, static_cast<int>(h), layout.bigEndian);
-      const std::uint64_t lastSize = word(begin + 2 * h, static_cast<int>(h), layout.bigEndian);
+      const std::uint64_t blocks = wordAt(begin, h);
+      array.blockSize = wordAt(begin + h, h);
+      array.lastBlockSize = wordAt(begin + 2 * h, h);
       if (blocks > static_cast<std::uint64_t>(room / h - 3)) past();
-      if (lastSize > blockSize || blockSize > (std::uint64_t(1) << 32))
+      if (array.lastBlockSize > array.blockSize || array.blockSize > (std::uint64_t(1) << 32) ||
+          (blocks > 0 && array.blockSize == 0))
         bad(fmt::format("{} has a bad compression header", array.where));
-      std::uint64_t packed = 0;
       const std::string sizes = readAt(begin + 3 * h, static_cast<std::int64_t>(blocks) * h);
+      array.dataBegin = begin + (3 + static_cast<std::int64_t>(blocks)) * h;
+      std::uint64_t packed = 0;
       for (std::uint64_t b = 0; b < blocks; ++b) {
-        std::uint64_t size = 0;
-        for (std::int64_t i = 0; i < h; ++i) {
-          const auto byte = static_cast<unsigned char>(
-              sizes[static_cast<std::size_t>(static_cast<std::int64_t>(b) * h + (layout.bigEndian ? i : h - 1 - i))]);
-          size = size << 8 | byte;
-        }
+        const std::uint64_t size =
+            word(std::string_view(sizes).substr(static_cast<std::size_t>(b * h), static_cast<std::size_t>(h)));
         if (size > static_cast<std::uint64_t>(room)) past();
         packed += size;
+        array.packedSizes.push_back(size);
       }
-      if (packed > static_cast<std::uint64_t>(room - (3 + static_cast<std::int64_t>(blocks)) * h)) past();
-      bytes = blocks == 0 ? 0 : (blocks - 1) * blockSize + (lastSize != 0 ? lastSize : blockSize);
-      if (bytes > packed * static_cast<std::uint64_t>(layout.maxRatio) + blockSize)
+      if (packed > static_cast<std::uint64_t>(dataEnd - array.dataBegin)) past();
+      if (blocks > 1 && blocks - 1 > (std::uint64_t(1) << 62) / array.blockSize)
+        bad(fmt::format("{} has a bad compression header", array.where));
+      array.bytes = blocks == 0 ? 0
+                                : (blocks - 1) * array.blockSize +
+                                      (array.lastBlockSize != 0 ? array.lastBlockSize : array.blockSize);
+      if (array.bytes > packed * static_cast<std::uint64_t>(layout.maxRatio) + array.blockSize)
         bad(fmt::format("{} has a bad compression header", array.where));
     }
-    if (expected != std::uint64_t(-1) && bytes != expected)
-      bad(fmt::format("{} holds {} bytes, expected {}", array.where, bytes, expected));
-    if (bytes % static_cast<std::uint64_t>(array.size) != 0)
+    if (array.values >= 0 && array.type != "String" &&
+        array.bytes != static_cast<std::uint64_t>(array.values) * static_cast<std::uint64_t>(array.size))
+      bad(fmt::format("{} holds {} bytes, expected {}", array.where, array.bytes,
+                      static_cast<std::uint64_t>(array.values) * static_cast<std::uint64_t>(array.size)));
+    if (array.bytes % static_cast<std::uint64_t>(array.size) != 0)
       bad(fmt::format("{} holds a partial value", array.where));
-    array.blockValues = static_cast<std::int64_t>(bytes / static_cast<std::uint64_t>(array.size));
+    array.count = static_cast<std::int64_t>(array.bytes / static_cast<std::uint64_t>(array.size));
+  }
+
+  // Bytes [from, from + length) of an array's (uncompressed) data.
+  std::string blockBytes(const ArrayLayout& array, const LayoutCheck& layout, std::uint64_t from,
+                         std::uint64_t length) {
+    if (!layout.compressed)
+      return readAt(array.dataBegin + static_cast<std::int64_t>(from), static_cast<std::int64_t>(length));
+    std::string result;
+    std::int64_t packedAt = array.dataBegin;
+    const std::size_t blocks = array.packedSizes.size();
+    for (std::size_t b = 0; b < blocks && result.size() < length; ++b) {
+      const std::uint64_t blockBegin = b * array.blockSize;
+      const std::uint64_t size =
+          b + 1 == blocks && array.lastBlockSize != 0 ? array.lastBlockSize : array.blockSize;
+      const auto packedSize = static_cast<std::int64_t>(array.packedSizes[b]);
+      if (blockBegin + size > from) {
+        const std::string packed = readAt(packedAt, packedSize);
+        std::string block(size, '\0');
+        const std::size_t unpacked = layout.compressor->Uncompress(
+            reinterpret_cast<const unsigned char*>(packed.data()), packed.size(),
+            reinterpret_cast<unsigned char*>(block.data()), block.size());
+        if (unpacked != size) bad(fmt::format("{} does not decompress", array.where));
+        const std::uint64_t skip = from > blockBegin ? from - blockBegin : 0;
+        result.append(block, skip, std::min<std::uint64_t>(size - skip, length - result.size()));
+      }
+      packedAt += packedSize;
+    }
+    if (result.size() != length) bad(fmt::format("{} is short", array.where));
+    return result;
   }
 
   const std::filesystem::path& file_;
   std::ifstream in_;
   std::int64_t size_ = 0;
+  bool bigEndian_ = false;
 };
 
 class ParticleFileReader {
@@ -1148,6 +1222,9 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
   fieldData->AddArray(fieldVector("domainMax", data.domainMax));
   fieldData->AddArray(fieldDouble("referenceDepth", data.referenceDepth));
   fieldData->AddArray(fieldDouble("bedLevel", data.bedLevel));
+  for (std::size_t i = 0; i < data.bodyNames.size(); ++i)
+    if (data.bodyNames[i].find('\0') != std::string::npos)
+      throw InputError(writeError(file, fmt::format("body name {} contains a NUL character", i)));
   vtkNew<vtkStringArray> bodyNames;
   bodyNames->SetName("bodyNames");
   bodyNames->SetNumberOfValues(static_cast<vtkIdType>(data.bodyNames.size()));
@@ -1192,7 +1269,12 @@ ParticleFileData readParticles(const std::filesystem::path& file) {
   reader->SetFileName(file.c_str());
   {
     VtkMessageScope messages;
-    reader->Update();
+    try {
+      reader->Update();
+    } catch (const std::exception& error) {
+      // Last resort (an allocation VTK could not make); the checks above should prevent it.
+      throw InputError(corruptError(file, error.what()));
+    }
     if (messages.hasErrors() || reader->GetErrorCode() != vtkErrorCode::NoError)
       throw InputError(corruptError(
           file, messages.reason(errorCodeText(reader->GetErrorCode()))));

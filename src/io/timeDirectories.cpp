@@ -126,6 +126,11 @@ void writePvd(const fs::path& caseDir) {
 }
 
 void writeFileAtomically(const fs::path& file, const std::string& text) {
+  // rename() would replace whatever is there; a directory or a device is never meant.
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw InputError(writeError(file, "not a regular file"));
   const fs::path temporary = withSuffix(file, ".tmp");
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(writeError(file, errno));

@@ -11,7 +11,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "core/domain.h"
+#include "core/errors.h"
 #include "core/vector.h"
 
 namespace sph {
@@ -24,8 +27,12 @@ class CellList {
     for (int a = 0; a < Dim; ++a) {
       const double L = domain.max[a] - domain.min[a];
       int n = std::max(1, static_cast<int>(std::floor(L / minCellSize)));
-      // A periodic axis needs three cells or more so that no neighbour cell is counted twice.
-      if (domain.periodic[a] && n < 3) n = 3;
+      // A periodic axis needs three cells of at least the support, so that every neighbour is
+      // reached through its nearest image and no cell is visited twice.
+      if (domain.periodic[a] && n < 3) {
+        throw InputError(fmt::format("periodic axis {} is {} long: it must be at least three "
+                                     "kernel supports ({})", a, L, 3 * minCellSize));
+      }
       counts_[a] = n;
       size_[a] = domain.periodic[a] ? L / n : std::max(L / n, minCellSize);
       stride_[a] = static_cast<std::uint32_t>(nCells_);
@@ -44,7 +51,8 @@ class CellList {
     for (int a = 0; a < Dim; ++a) {
       int c = static_cast<int>(std::floor((p[a] - domain_.min[a]) / size_[a]));
       if (domain_.periodic[a]) {
-        c = ((c % counts_[a]) + counts_[a]) % counts_[a];
+        // Positions are wrapped into [min, max); rounding may still give -1 or n.
+        c = std::clamp(c, 0, counts_[a] - 1);
       } else {
         c = std::clamp(c, 0, counts_[a] - 1);
       }

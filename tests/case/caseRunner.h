@@ -1,0 +1,116 @@
+#pragma once
+// Helpers for end-to-end case tests: copy a tutorial into a scratch directory, edit its
+// dictionaries, run the applications as a user would, and read the results back.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "io/particleFile.h"
+#include "io/timeDirectories.h"
+
+namespace sph::test {
+
+namespace fs = std::filesystem;
+
+inline fs::path tutorialDir(const std::string& name) {
+  return fs::path(SPH_SOURCE_DIR) / "tutorials" / name;
+}
+
+inline fs::path applicationPath(const std::string& app) {
+  return fs::path(SPH_BINARY_DIR) / "bin" / app;
+}
+
+inline std::string readText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+struct RunResult {
+  int exitCode = -1;
+  std::string output;  // stdout
+  std::string errors;  // stderr
+};
+
+class Case {
+ public:
+  // A fresh copy of tutorial `tutorial` under the build tree, named after the test.
+  Case(const std::string& tutorial, const std::string& name)
+      : dir_(fs::path(SPH_BINARY_DIR) / "testRuns" / name) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_.parent_path());
+    fs::copy(tutorialDir(tutorial), dir_, fs::copy_options::recursive);
+  }
+
+  // A copy of another case as it is now (results included).
+  Case(const Case& other, const std::string& name)
+      : dir_(fs::path(SPH_BINARY_DIR) / "testRuns" / name) {
+    fs::remove_all(dir_);
+    fs::copy(other.dir_, dir_, fs::copy_options::recursive);
+  }
+
+  const fs::path& dir() const { return dir_; }
+
+  // Sets top-level key (or "sub.key") of a dictionary to a YAML value, e.g.
+  // set("system/controlDict", "endTime", "0.3").
+  void set(const std::string& dictionary, const std::string& key, const std::string& value) const {
+    const fs::path file = dir_ / dictionary;
+    YAML::Node root = YAML::LoadFile(file.string());
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) {
+      root[key] = YAML::Load(value);
+    } else {
+      root[key.substr(0, dot)][key.substr(dot + 1)] = YAML::Load(value);
+    }
+    YAML::Emitter out;
+    out << root;
+    writeText(file, out.c_str());
+  }
+
+  // Replaces text in a dictionary (for malformed input the YAML editor cannot write).
+  void replace(const std::string& dictionary, const std::string& from, const std::string& to) const {
+    const fs::path file = dir_ / dictionary;
+    std::string text = readText(file);
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << "'" << from << "' not in " << file;
+    text.replace(at, from.size(), to);
+    writeText(file, text);
+  }
+
+  // Runs an application on the case with the given OpenMP thread count.
+  RunResult run(const std::string& app, int threads = 2, const std::string& extra = "") const {
+    const fs::path out = dir_ / ("log." + app), err = dir_ / ("err." + app);
+    const std::string command = "OMP_NUM_THREADS=" + std::to_string(threads) + " " +
+                                applicationPath(app).string() + " -case " + dir_.string() + " " +
+                                extra + " > " + out.string() + " 2> " + err.string();
+    const int status = std::system(command.c_str());
+    RunResult r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.output = readText(out);
+    r.errors = readText(err);
+    return r;
+  }
+
+  io::ParticleFileData particles(const std::string& time) const {
+    return io::readParticles(dir_ / time / "particles.vtp");
+  }
+
+  std::vector<io::TimeDirectory> times() const { return io::listTimeDirectories(dir_); }
+
+ private:
+  fs::path dir_;
+};
+
+}  // namespace sph::test

@@ -1,0 +1,77 @@
+// The hydrostatic tank for 1 s: the water stays at rest, the pressure at the bottom is
+// hydrostatic, and no particle leaves the tank.
+//
+// The bottom pressure is read off the fluid: a least-squares line p = a + b z through the
+// fluid particles away from the walls and the surface (3 dx < z < H - 3 dx, beyond the
+// boundary particles' reach of 2h = 2.6 dx and the surface's kernel deficiency; x more than
+// 0.1 m from the side walls), evaluated at the bed (a). The slope b must be hydrostatic within
+// 10%: standing acoustic waves of the weakly compressible water (period 4H/c0 = 0.07 s) ride
+// on it at a few per cent. The
+// dynamic boundary particles' own pressure is printed too: it is known to sit below the
+// hydrostatic value once the fluid settles a little away from the wall (the boundary "gap" of
+// dynamic boundary conditions), so it is not what a pressure gauge on the wall would read.
+#include <cmath>
+
+#include "caseRunner.h"
+
+namespace sph::test {
+
+TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
+  Case c("stillWater", "stillWater_1s");
+  c.set("system/controlDict", "endTime", "1");
+  c.set("system/controlDict", "writeInterval", "0.1");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult solve = c.run("sphFoam");
+  ASSERT_EQ(solve.exitCode, 0) << solve.errors;
+
+  const double g = 9.81, H = 0.3, rho0 = 1000.0, dx = 0.01;
+  const double speedBound = 0.02 * std::sqrt(g * H);  // 2% of the shallow-water wave speed
+  const double tankLength = 0.6, tankHeight = 0.4;
+  double worstSpeed = 0.0, worstPressureError = 0.0, worstWallError = 0.0;
+  for (const auto& t : c.times()) {
+    if (t.value < 0.2 - 1e-9) continue;
+    const io::ParticleFileData p = c.particles(t.name);
+    double sumBottom = 0.0;
+    int nBottom = 0;
+    double sz = 0, sp = 0, szz = 0, szp = 0;
+    int nFit = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto& x = p.position[i];
+      if (p.kind[i] == 0) {
+        const auto& v = p.velocity[i];
+        const double speed = std::sqrt(v[0] * v[0] + v[2] * v[2]);
+        worstSpeed = std::max(worstSpeed, speed);
+        EXPECT_GT(x[0], 0.0) << "fluid particle id " << p.id[i] << " left the tank at t = " << t.name;
+        EXPECT_LT(x[0], tankLength) << "fluid particle id " << p.id[i] << " at t = " << t.name;
+        EXPECT_GT(x[2], 0.0) << "fluid particle id " << p.id[i] << " at t = " << t.name;
+        EXPECT_LT(x[2], tankHeight) << "fluid particle id " << p.id[i] << " at t = " << t.name;
+        if (x[2] > 3 * dx && x[2] < H - 3 * dx && x[0] > 0.1 && x[0] < tankLength - 0.1) {
+          sz += x[2];
+          sp += p.pressure[i];
+          szz += x[2] * x[2];
+          szp += x[2] * p.pressure[i];
+          ++nFit;
+        }
+      } else if (std::abs(x[2]) < 1e-12 && x[0] > 0.1 && x[0] < tankLength - 0.1) {
+        // Wall pressure: the boundary particles on the bottom wall line, away from the corners.
+        sumBottom += p.pressure[i];
+        ++nBottom;
+      }
+    }
+    ASSERT_GT(nBottom, 10);
+    ASSERT_GT(nFit, 100);
+    const double slope = (nFit * szp - sz * sp) / (nFit * szz - sz * sz);
+    const double bottom = (sp - slope * sz) / nFit;
+    worstPressureError = std::max(worstPressureError, std::abs(bottom / (rho0 * g * H) - 1.0));
+    worstWallError = std::max(worstWallError, std::abs(sumBottom / nBottom / (rho0 * g * H) - 1.0));
+    // The pressure gradient is hydrostatic too (within the acoustic oscillation).
+    EXPECT_NEAR(slope / (-rho0 * g), 1.0, 0.10) << "at t = " << t.name;
+  }
+  std::cout << "max fluid speed from t = 0.2 s: " << worstSpeed << " m/s (bound " << speedBound
+            << "), worst bottom pressure error " << 100 * worstPressureError
+            << " % (boundary particles on the bed: " << 100 * worstWallError << " %)\n";
+  EXPECT_LT(worstSpeed, speedBound);
+  EXPECT_LT(worstPressureError, 0.05);
+}
+
+}  // namespace sph::test

@@ -24,14 +24,13 @@ Arguments::Arguments(int argc, char** argv, std::string application, std::string
     auto spec = std::find_if(specs_.begin(), specs_.end(),
                              [&](const OptionSpec& s) { return s.name == name; });
     if (name.empty() || spec == specs_.end()) {
-      throw InputError(fmt::format("{}: unknown option '{}' (try -help)", application_, arg));
+      throw InputError(fmt::format("unknown option '{}' (try -help)", arg));
     }
     if (spec->argument.empty()) {
       values_[name] = "";
     } else {
       if (i + 1 >= argc) {
-        throw InputError(
-            fmt::format("{}: option -{} needs an argument {}", application_, name, spec->argument));
+        throw InputError(fmt::format("option -{} needs an argument {}", name, spec->argument));
       }
       values_[name] = argv[++i];
     }
@@ -39,7 +38,12 @@ Arguments::Arguments(int argc, char** argv, std::string application, std::string
 }
 
 std::filesystem::path Arguments::caseDir() const {
-  return found("case") ? std::filesystem::path(value("case")) : std::filesystem::current_path();
+  const std::filesystem::path dir =
+      found("case") ? std::filesystem::path(value("case")) : std::filesystem::current_path();
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(fmt::format("-case: case directory '{}' does not exist", dir.string()));
+  }
+  return dir;
 }
 
 std::string Arguments::value(const std::string& option) const {

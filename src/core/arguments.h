@@ -22,7 +22,8 @@ class Arguments {
             std::vector<OptionSpec> extra = {});
 
   const std::string& application() const { return application_; }
-  std::filesystem::path caseDir() const;  // -case, default the current directory
+  // -case, default the current directory; InputError if it is not a directory.
+  std::filesystem::path caseDir() const;
   bool helpRequested() const { return found("help"); }
   bool found(const std::string& option) const { return values_.count(option) != 0; }
   std::string value(const std::string& option) const;

@@ -58,6 +58,10 @@ int preProcessMain(int argc, char** argv) {
     const geometry::Geometry geometry = geometry::readPreProcessDict(dict);
     geometry::checkBlocksAgainstWalls(geometry, dict.fileName());
     const double H = geometry::referenceDepth(geometry);
+    const std::string noFluid = fmt::format(
+        "{}: fluidBlocks: no fluid particle was made (blocks thinner than one spacing dx or "
+        "covered by walls)", dict.fileName());
+    if (!(H > 0.0)) throw InputError(noFluid);
     const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
     const FluidProperties fluid = readFluidProperties(fluidDict, H);
     log::settings(dict.fileName(), dict.settings());
@@ -69,8 +73,7 @@ int preProcessMain(int argc, char** argv) {
     io::ParticleFileData data =
         geometry::generateParticles(geometry, fluid.equationOfState(), fluid.gravityMagnitude(), report);
     if (std::count(data.kind.begin(), data.kind.end(), std::uint8_t{0}) == 0) {
-      throw InputError(fmt::format("{}: fluidBlocks: no fluid particle was made (blocks smaller "
-                                   "than dx or covered by walls)", dict.fileName()));
+      throw InputError(noFluid);
     }
 
     for (const auto& block : report.blocks) {

@@ -1,0 +1,131 @@
+// Bad input: each kind gives one clear line on stderr (file, line, key, what is expected),
+// exit code 1, and leaves every file of the case as it was.
+#include <map>
+
+#include "caseRunner.h"
+
+namespace sph::test {
+
+namespace {
+
+// Every regular file of a case with its content, to prove a failed run changed nothing.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && name.rfind("log.", 0) != 0 && name.rfind("err.", 0) != 0) {
+      files[name] = readText(e.path());
+    }
+  }
+  return files;
+}
+
+struct BadInput {
+  std::string name;
+  std::string application;
+  std::string dictionary;
+  std::vector<std::pair<std::string, std::string>> edits;  // text edits that break it
+  std::vector<std::string> expected;   // fragments of the one-line error
+};
+
+// A wet-bed case with its initial particles already made, so that sphFoam's checks are reached.
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, OneLineErrorExitCodeOneNothingTouched) {
+  const BadInput& bad = GetParam();
+  Case c("wetDamBreak", "badInput_" + bad.name);
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  for (const auto& [from, to] : bad.edits) c.replace(bad.dictionary, from, to);
+  ASSERT_FALSE(HasFatalFailure());
+  const auto before = snapshot(c.dir());
+
+  const RunResult r = c.run(bad.application, 2, bad.name == "unknownOption" ? "-endTime 3" : "");
+  EXPECT_EQ(r.exitCode, 1) << r.errors;
+  ASSERT_FALSE(r.errors.empty());
+  EXPECT_EQ(r.errors.find('\n'), r.errors.size() - 1) << "more than one line:\n" << r.errors;
+  EXPECT_EQ(r.errors.rfind(bad.application + ": error: ", 0), 0u) << r.errors;
+  for (const auto& fragment : bad.expected) {
+    EXPECT_NE(r.errors.find(fragment), std::string::npos)
+        << "'" << fragment << "' missing from: " << r.errors;
+  }
+  EXPECT_EQ(snapshot(c.dir()), before) << "a failed run changed the case";
+  EXPECT_EQ(c.times().size(), 1u);
+}
+
+const std::vector<BadInput> cases = {
+    {"malformedYaml", "sphFoam", "system/controlDict", {{"endTime: 1.5", "endTime: [1.5"}},
+     {"system/controlDict:", "malformed YAML"}},
+    {"unknownKey", "sphFoam", "system/controlDict", {{"endTime:", "endTme:"}},
+     {"system/controlDict:6:", "unknown key 'endTme'", "did you mean 'endTime'?", "allowed keys:"}},
+    {"wrongType", "sphFoam", "system/controlDict", {{"endTime: 1.5", "endTime: soon"}},
+     {"system/controlDict:6:", "endTime: expected a number > 0, got 'soon'"}},
+    {"missingKey", "sphFoam", "system/controlDict", {{"endTime: 1.5", ""}},
+     {"system/controlDict", "missing required key 'endTime'"}},
+    {"negativeEndTime", "sphFoam", "system/controlDict", {{"endTime: 1.5", "endTime: -1"}},
+     {"endTime: expected a number > 0, got '-1'"}},
+    {"nonFiniteWriteInterval", "sphFoam", "system/controlDict", {{"writeInterval: 0.01", "writeInterval: .nan"}},
+     {"writeInterval: expected a number > 0", "not a finite number"}},
+    {"cflTooLarge", "sphFoam", "system/controlDict", {{"cflNumber: 0.2", "cflNumber: 0.5"}},
+     {"cflNumber: expected a number in (0, 0.4], got '0.5'"}},
+    {"endBeforeStart", "sphFoam", "system/controlDict",
+     {{"startFrom: latestTime", "startFrom: startTime"}, {"startTime: 0", "startTime: 2"}},
+     {"endTime: must be after startTime (2), got 1.5"}},
+    {"badWord", "sphFoam", "system/controlDict", {{"writeControl: adjustableRunTime", "writeControl: adjustableRuntime"}}, {"writeControl: expected one of timeStep, runTime, adjustableRunTime",
+                                         "did you mean 'adjustableRunTime'?"}},
+    {"unknownKernel", "sphFoam", "system/sphSchemes", {{"kernel: cubicSpline", "kernel: gaussian"}},
+     {"system/sphSchemes:2: kernel: expected one of cubicSpline, wendlandC2, got 'gaussian'"}},
+    {"unknownViscosityModel", "sphFoam", "system/sphSchemes", {{"model: artificial", "model: laminar"}},
+     {"viscosity.model: expected one of none, artificial, got 'laminar'"}},
+    {"zeroRho0", "sphFoam", "constant/fluidProperties", {{"rho0: 1000", "rho0: 0"}},
+     {"constant/fluidProperties:2: rho0: expected a number > 0, got '0'"}},
+    {"negativeSpeedOfSound", "sphFoam", "constant/fluidProperties", {{"c0Coefficient: 13", "c0: -3"}},
+     {"c0: expected a number > 0, got '-3'"}},
+    {"unknownBody", "sphFoam", "constant/motionProperties", {{"gate:", "door:"}},
+     {"unknown key 'door'", "allowed keys: gate"}},
+    {"motionWithoutEnd", "sphFoam", "constant/motionProperties", {{"  endDisplacement: 0.25", ""}},
+     {"gate", "needs endTime or endDisplacement"}},
+    {"negativeDx", "preProcess", "system/preProcessDict", {{"dx: 0.005", "dx: -0.005"}},
+     {"system/preProcessDict:4: dx: expected a number > 0, got '-0.005'"}},
+    {"blockOutsideDomain", "preProcess", "system/preProcessDict", {{"max: [0.38, 0, 0.15]", "max: [0.38, 0, 0.9]"}}, {"fluidBlocks.reservoir.max", "outside the domain along z"}},
+    {"blockThroughWall", "preProcess", "system/preProcessDict", {{"max: [0.38, 0, 0.15]", "max: [0.6, 0, 0.15]"}}, {"fluidBlocks.reservoir", "crosses wall 'gate' at x = 0.38"}},
+    // Blocks thinner than one row hold no particle: the case has no fluid.
+    {"noFluid", "preProcess", "system/preProcessDict",
+     {{"max: [0.38, 0, 0.15]", "max: [0.38, 0, 0.002]"}, {"max: [2.0, 0, 0.018]", "max: [2.0, 0, 0.002]"}},
+     {"fluidBlocks: no fluid particle was made"}},
+    {"yInTwoD", "preProcess", "system/preProcessDict", {{"min: [0, 0, 0]\n    max: [0.38", "min: [0, 0.1, 0]\n    max: [0.38"}}, {"y component must be 0"}},
+    {"unknownOption", "sphFoam", "", {}, {"unknown option '-endTime'"}},
+};
+
+INSTANTIATE_TEST_SUITE_P(Dictionaries, BadInputTest, ::testing::ValuesIn(cases),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(BadInputOptions, NoTimeDirectoryAndMissingCase) {
+  Case c("wetDamBreak", "badInput_noTimeDirectory");
+  const RunResult r = c.run("sphFoam");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.errors.find("startFrom: no time directory"), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("run preProcess first"), std::string::npos) << r.errors;
+  EXPECT_TRUE(c.times().empty());
+
+  const std::string missing = (c.dir() / "nowhere").string();
+  const int status = std::system((applicationPath("sphFoam").string() + " -case " + missing +
+                                  " > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+}
+
+TEST(BadInputOptions, CorruptParticleFile) {
+  Case c("wetDamBreak", "badInput_corruptParticles");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const fs::path file = c.dir() / "0" / "particles.vtp";
+  const std::string text = readText(file);
+  writeText(file, text.substr(0, text.size() / 2));
+  const RunResult r = c.run("sphFoam");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.errors.find("0/particles.vtp"), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("corrupt or truncated"), std::string::npos) << r.errors;
+  EXPECT_EQ(c.times().size(), 1u);
+}
+
+}  // namespace
+
+}  // namespace sph::test

@@ -43,6 +43,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "io/timeDirectories.h"
 
 namespace sph::io {
 
@@ -108,9 +109,7 @@ class CapturingOutputWindow : public vtkOutputWindow {
     record(vtkMessages.errors, text);
   }
   void DisplayWarningText(const char* text) override { record(vtkMessages.warnings, text); }
-  void DisplayGenericWarningText(const char* text) override {
-    record(vtkMessages.warnings, text);
-  }
+  void DisplayGenericWarningText(const char* text) override { record(vtkMessages.warnings, text); }
   void DisplayText(const char* text) override { record(vtkMessages.warnings, text); }
   void DisplayDebugText(const char*) override {}
 
@@ -138,12 +137,14 @@ class VtkMessageScope {
 
   bool hasErrors() const { return !vtkMessages.errors.empty() || !vtkMessages.pipeline.empty(); }
 
-  // The first two errors (else warnings, else pipeline notes); the rest repeats the cause.
+  // The first two errors (else warnings, else `fallback`, else the executive's note); the rest
+  // repeats the cause.
   std::string reason(const std::string& fallback) const {
     const auto& list = !vtkMessages.errors.empty()     ? vtkMessages.errors
                        : !vtkMessages.warnings.empty() ? vtkMessages.warnings
+                       : !fallback.empty()             ? std::vector<std::string>{fallback}
                                                        : vtkMessages.pipeline;
-    if (list.empty()) return fallback;
+    if (list.empty()) return "VTK failed without saying why";
     std::string text = list[0];
     if (list.size() > 1) text += "; " + list[1];
     if (list.size() > 2) text += fmt::format(" (and {} more)", list.size() - 2);
@@ -155,14 +156,22 @@ class VtkMessageScope {
 // CommonMisc, a VTK module the project does not otherwise need.
 std::string errorCodeText(unsigned long code) {
   switch (code) {
-    case vtkErrorCode::FileNotFoundError: return "file not found";
-    case vtkErrorCode::CannotOpenFileError: return "cannot open file";
-    case vtkErrorCode::UnrecognizedFileTypeError: return "unrecognized file type";
-    case vtkErrorCode::PrematureEndOfFileError: return "premature end of file";
-    case vtkErrorCode::FileFormatError: return "file format error";
-    case vtkErrorCode::NoFileNameError: return "no file name";
-    case vtkErrorCode::OutOfDiskSpaceError: return "out of disk space";
-    default: return fmt::format("VTK error code {}", code);
+    case vtkErrorCode::FileNotFoundError:
+      return "file not found";
+    case vtkErrorCode::CannotOpenFileError:
+      return "cannot open file";
+    case vtkErrorCode::UnrecognizedFileTypeError:
+      return "unrecognized file type";
+    case vtkErrorCode::PrematureEndOfFileError:
+      return "premature end of file";
+    case vtkErrorCode::FileFormatError:
+      return "file format error";
+    case vtkErrorCode::NoFileNameError:
+      return "no file name";
+    case vtkErrorCode::OutOfDiskSpaceError:
+      return "out of disk space";
+    default:
+      return fmt::format("VTK error code {}", code);
   }
 }
 
@@ -214,8 +223,8 @@ void checkSizes(const std::filesystem::path& file, const ParticleFileData& data)
   const std::size_t n = data.size();
   auto check = [&](const char* name, std::size_t size) {
     if (size != n)
-      throw InputError(writeError(file, fmt::format("'{}' has {} values for {} particles", name,
-                                                    size, n)));
+      throw InputError(
+          writeError(file, fmt::format("'{}' has {} values for {} particles", name, size, n)));
   };
   check("velocity", data.velocity.size());
   check("density", data.density.size());
@@ -267,9 +276,7 @@ struct BadStructure : std::runtime_error {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-bool allSpace(std::string_view text) {
-  return std::all_of(text.begin(), text.end(), isSpace);
-}
+bool allSpace(std::string_view text) { return std::all_of(text.begin(), text.end(), isSpace); }
 
 std::string_view trim(std::string_view text) {
   while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);
@@ -409,7 +416,8 @@ class HeaderParser {
   }
 
   void expect(char c) {
-    if (pos_ >= text_.size() || text_[pos_] != c) bad(fmt::format("malformed XML near byte {}", pos_));
+    if (pos_ >= text_.size() || text_[pos_] != c)
+      bad(fmt::format("malformed XML near byte {}", pos_));
     ++pos_;
   }
 
@@ -451,12 +459,12 @@ int typeSize(std::string_view type) {
 
 // What the layout says about one data array; the values are checked against the bytes later.
 struct ArrayLayout {
-  std::string where;       // "point array 'density'"
+  std::string where;  // "point array 'density'"
   std::string_view type;
-  int size = 0;            // bytes per value
-  std::int64_t values;     // tuples x components, -1 where the header does not say
-  std::int64_t offset = -1;  // into the appended data; -1: ascii
-  std::int64_t count = -1;   // values actually stored (ascii tokens, block bytes / size)
+  int size = 0;                 // bytes per value
+  std::int64_t values;          // tuples x components, -1 where the header does not say
+  std::int64_t offset = -1;     // into the appended data; -1: ascii
+  std::int64_t count = -1;      // values actually stored (ascii tokens, block bytes / size)
   std::int64_t lastValue = -1;  // last integer value, where it was read (cell offsets)
   // Appended block geometry (file offsets), filled by the block check.
   std::int64_t dataBegin = 0;
@@ -471,7 +479,8 @@ class LayoutCheck {
 
   void run() {
     const XmlElement& root = elements_.at(0);
-    if (root.name != "VTKFile") bad(fmt::format("root element <{}>, expected <VTKFile>", root.name));
+    if (root.name != "VTKFile")
+      bad(fmt::format("root element <{}>, expected <VTKFile>", root.name));
     const std::string_view* type = root.attribute("type");
     if (type == nullptr || *type != "PolyData")
       bad(fmt::format("VTKFile type is '{}', expected 'PolyData'", type ? *type : "(none)"));
@@ -505,7 +514,8 @@ class LayoutCheck {
     for (std::size_t c : root.children) {
       const XmlElement& child = elements_[c];
       if (child.name == "PolyData") {
-        if (++polyData > 1 || appended) bad("more than one <PolyData>");
+        if (++polyData > 1) bad("more than one <PolyData>");
+        if (appended) bad("<PolyData> after <AppendedData>");
         checkPolyData(child);
       } else if (child.name == "AppendedData") {
         const std::string_view* encoding = child.attribute("encoding");
@@ -518,7 +528,8 @@ class LayoutCheck {
     }
     if (polyData == 0) bad("no <PolyData> element");
     for (const ArrayLayout& array : arrays)
-      if (array.offset >= 0 && !appended) bad(fmt::format("{} is appended, but there is no <AppendedData>", array.where));
+      if (array.offset >= 0 && !appended)
+        bad(fmt::format("{} is appended, but there is no <AppendedData>", array.where));
   }
 
   bool bigEndian = false;
@@ -540,8 +551,7 @@ class LayoutCheck {
       const XmlElement& element = child(c);
       if (element.name == "FieldData") {
         if (++fieldData > 1) bad("more than one <FieldData>");
-        for (std::size_t a : element.children)
-          checkArray(child(a), "field data", -1, true);
+        for (std::size_t a : element.children) checkArray(child(a), "field data", -1, true);
       } else if (element.name == "Piece") {
         checkPiece(element);
       } else {
@@ -609,7 +619,8 @@ class LayoutCheck {
       if (array.type.starts_with("Float") || array.type == "String")
         bad(fmt::format("{} must have an integer type", array.where));
     }
-    cellArrays.emplace_back(static_cast<std::size_t>(offsets), static_cast<std::size_t>(connectivity));
+    cellArrays.emplace_back(static_cast<std::size_t>(offsets),
+                            static_cast<std::size_t>(connectivity));
   }
 
   // Checks one DataArray/Array element and records its layout; returns its index in `arrays`.
@@ -644,7 +655,8 @@ class LayoutCheck {
     array.values = tuples >= 0 ? tuples * components : -1;
     // Every value takes at least one byte (or digit) unless compressed.
     if (!compressed && array.values > fileSize_)
-      bad(fmt::format("{} claims {} values, more than the file can hold", array.where, array.values));
+      bad(fmt::format("{} claims {} values, more than the file can hold", array.where,
+                      array.values));
 
     const std::string_view* format = element.attribute("format");
     if (format == nullptr) bad(fmt::format("{} has no format", array.where));
@@ -702,7 +714,8 @@ class LayoutCheck {
     if (key.name != "InformationKey" || !key.attribute("name") || !key.attribute("location"))
       bad(fmt::format("unexpected <{}> in {}", key.name, where));
     std::int64_t length = 1024;
-    if (auto* value = key.attribute("length")) length = parseCount(*value, where + " key length", 1024);
+    if (auto* value = key.attribute("length"))
+      length = parseCount(*value, where + " key length", 1024);
     for (std::size_t c : key.children) {
       const XmlElement& value = child(c);
       if (value.name != "Value" || !value.children.empty())
@@ -874,8 +887,8 @@ class ParticleFileCheck {
       array.dataBegin = begin + (3 + static_cast<std::int64_t>(blocks)) * h;
       std::uint64_t packed = 0;
       for (std::uint64_t b = 0; b < blocks; ++b) {
-        const std::uint64_t size =
-            word(std::string_view(sizes).substr(static_cast<std::size_t>(b * h), static_cast<std::size_t>(h)));
+        const std::uint64_t size = word(std::string_view(sizes).substr(
+            static_cast<std::size_t>(b * h), static_cast<std::size_t>(h)));
         if (size > static_cast<std::uint64_t>(room)) past();
         packed += size;
         array.packedSizes.push_back(size);
@@ -883,16 +896,19 @@ class ParticleFileCheck {
       if (packed > static_cast<std::uint64_t>(dataEnd - array.dataBegin)) past();
       if (blocks > 1 && blocks - 1 > (std::uint64_t(1) << 62) / array.blockSize)
         bad(fmt::format("{} has a bad compression header", array.where));
-      array.bytes = blocks == 0 ? 0
-                                : (blocks - 1) * array.blockSize +
-                                      (array.lastBlockSize != 0 ? array.lastBlockSize : array.blockSize);
+      array.bytes = blocks == 0
+                        ? 0
+                        : (blocks - 1) * array.blockSize +
+                              (array.lastBlockSize != 0 ? array.lastBlockSize : array.blockSize);
       if (array.bytes > packed * static_cast<std::uint64_t>(layout.maxRatio) + array.blockSize)
         bad(fmt::format("{} has a bad compression header", array.where));
     }
     if (array.values >= 0 && array.type != "String" &&
-        array.bytes != static_cast<std::uint64_t>(array.values) * static_cast<std::uint64_t>(array.size))
-      bad(fmt::format("{} holds {} bytes, expected {}", array.where, array.bytes,
-                      static_cast<std::uint64_t>(array.values) * static_cast<std::uint64_t>(array.size)));
+        array.bytes !=
+            static_cast<std::uint64_t>(array.values) * static_cast<std::uint64_t>(array.size))
+      bad(fmt::format(
+          "{} holds {} bytes, expected {}", array.where, array.bytes,
+          static_cast<std::uint64_t>(array.values) * static_cast<std::uint64_t>(array.size)));
     if (array.bytes % static_cast<std::uint64_t>(array.size) != 0)
       bad(fmt::format("{} holds a partial value", array.where));
     array.count = static_cast<std::int64_t>(array.bytes / static_cast<std::uint64_t>(array.size));
@@ -902,7 +918,8 @@ class ParticleFileCheck {
   std::string blockBytes(const ArrayLayout& array, const LayoutCheck& layout, std::uint64_t from,
                          std::uint64_t length) {
     if (!layout.compressed)
-      return readAt(array.dataBegin + static_cast<std::int64_t>(from), static_cast<std::int64_t>(length));
+      return readAt(array.dataBegin + static_cast<std::int64_t>(from),
+                    static_cast<std::int64_t>(length));
     std::string result;
     std::int64_t packedAt = array.dataBegin;
     const std::size_t blocks = array.packedSizes.size();
@@ -968,13 +985,12 @@ class ParticleFileReader {
     if (array == nullptr)
       throw InputError(readError(file_, fmt::format("point array '{}' is not numeric", name)));
     if (array->GetNumberOfComponents() != components)
-      throw InputError(readError(
-          file_, fmt::format("point array '{}' has {} components, expected {}", name,
-                             array->GetNumberOfComponents(), components)));
+      throw InputError(
+          readError(file_, fmt::format("point array '{}' has {} components, expected {}", name,
+                                       array->GetNumberOfComponents(), components)));
     if (array->GetNumberOfTuples() != n_)
-      throw InputError(readError(file_,
-                                 fmt::format("point array '{}' has {} tuples for {} points",
-                                             name, array->GetNumberOfTuples(), n_)));
+      throw InputError(readError(file_, fmt::format("point array '{}' has {} tuples for {} points",
+                                                    name, array->GetNumberOfTuples(), n_)));
     return array;
   }
 
@@ -985,12 +1001,11 @@ class ParticleFileReader {
                           const std::vector<std::int64_t>* ids) const {
     out.resize(static_cast<std::size_t>(n_));
     auto fail = [&](vtkIdType i, const std::string& value) {
-      std::string who = ids ? fmt::format("particle id {}", (*ids)[i])
-                            : fmt::format("particle {} (0-based)", i);
+      std::string who =
+          ids ? fmt::format("particle id {}", (*ids)[i]) : fmt::format("particle {} (0-based)", i);
       throw InputError(readError(
-          file_, fmt::format("'{}' of {} is {}, expected an integer in [{}, {}]", name, who,
-                             value, std::numeric_limits<T>::min(),
-                             std::numeric_limits<T>::max())));
+          file_, fmt::format("'{}' of {} is {}, expected an integer in [{}, {}]", name, who, value,
+                             std::numeric_limits<T>::min(), std::numeric_limits<T>::max())));
     };
     auto copy = [&](const auto* values) {
       using Stored = std::remove_cvref_t<decltype(*values)>;
@@ -1042,9 +1057,9 @@ class ParticleFileReader {
   }
 
   void throwNotFinite(const char* name, double value, std::int64_t id) const {
-    throw InputError(readError(
-        file_, fmt::format("{} in '{}' of particle id {}", std::isnan(value) ? "NaN" : "infinity",
-                           name, id)));
+    throw InputError(
+        readError(file_, fmt::format("{} in '{}' of particle id {}",
+                                     std::isnan(value) ? "NaN" : "infinity", name, id)));
   }
 
   void readScalar(const char* name, std::vector<double>& out,
@@ -1108,7 +1123,9 @@ class ParticleFileReader {
     return array;
   }
 
-  double fieldScalar(const char* name) const { return fieldArray(name, 1, true)->GetComponent(0, 0); }
+  double fieldScalar(const char* name) const {
+    return fieldArray(name, 1, true)->GetComponent(0, 0);
+  }
 
   Vec3 fieldVector(const char* name) const {
     vtkDataArray* array = fieldArray(name, 3, true);
@@ -1118,13 +1135,14 @@ class ParticleFileReader {
   void readFieldData(ParticleFileData& data) const {
     const double dimension = fieldScalar("dimension");
     if (dimension != 2 && dimension != 3)
-      throw InputError(
-          readError(file_, fmt::format("field data 'dimension' is {}, expected 2 or 3", dimension)));
+      throw InputError(readError(
+          file_, fmt::format("field data 'dimension' is {}, expected 2 or 3", dimension)));
     data.dimension = static_cast<int>(dimension);
 
     data.dx = fieldScalar("dx");
     if (!(data.dx > 0))
-      throw InputError(readError(file_, fmt::format("field data 'dx' is {}, expected > 0", data.dx)));
+      throw InputError(
+          readError(file_, fmt::format("field data 'dx' is {}, expected > 0", data.dx)));
 
     data.domainMin = fieldVector("domainMin");
     data.domainMax = fieldVector("domainMax");
@@ -1137,16 +1155,18 @@ class ParticleFileReader {
     data.referenceDepth = fieldScalar("referenceDepth");
     if (data.referenceDepth < 0)
       throw InputError(readError(
-          file_, fmt::format("field data 'referenceDepth' is {}, expected >= 0",
-                             data.referenceDepth)));
+          file_,
+          fmt::format("field data 'referenceDepth' is {}, expected >= 0", data.referenceDepth)));
     data.bedLevel = fieldScalar("bedLevel");
 
     // ParaView-style files from other tools may lack the time; it then means the start.
-    if (vtkDataArray* time = fieldArray("TimeValue", 1, false)) data.time = time->GetComponent(0, 0);
+    if (vtkDataArray* time = fieldArray("TimeValue", 1, false))
+      data.time = time->GetComponent(0, 0);
 
     // Optional too: a file without moving bodies (or from another tool) needs no names.
     vtkFieldData* fieldData = polyData_->GetFieldData();
-    if (vtkAbstractArray* abstract = fieldData ? fieldData->GetAbstractArray("bodyNames") : nullptr) {
+    if (vtkAbstractArray* abstract =
+            fieldData ? fieldData->GetAbstractArray("bodyNames") : nullptr) {
       auto* names = vtkStringArray::SafeDownCast(abstract);
       if (names == nullptr || names->GetNumberOfComponents() != 1)
         throw InputError(readError(file_, "field data 'bodyNames' must be a string array"));
@@ -1242,6 +1262,9 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
     writer->EncodeAppendedDataOff();  // raw bytes, no base64
   } else {
     writer->SetDataModeToAscii();
+    // VTK 9.1 crashes (double free) when an ascii write fails part way, e.g. on a full disk:
+    // build the text in memory and write it ourselves.
+    writer->WriteToOutputStringOn();
   }
   if (options.compressed)
     writer->SetCompressorTypeToZLib();
@@ -1251,10 +1274,12 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
   VtkMessageScope messages;
   const int ok = writer->Write();
   const unsigned long code = writer->GetErrorCode();
-  if (!ok || code != vtkErrorCode::NoError || messages.hasErrors()) {
-    const std::string fallback =
-        code != vtkErrorCode::NoError ? errorCodeText(code) : std::string("VTK writer failed");
-    throw InputError(writeError(file, messages.reason(fallback)));
+  if (!ok || code != vtkErrorCode::NoError || messages.hasErrors())
+    throw InputError(writeError(
+        file, messages.reason(code != vtkErrorCode::NoError ? errorCodeText(code) : "")));
+  if (!options.binary) {
+    writeFileAtomically(file, writer->GetOutputString());
+    return;
   }
   if (!endsWithClosingTag(file)) {
     std::filesystem::remove(file, ec);
@@ -1275,9 +1300,10 @@ ParticleFileData readParticles(const std::filesystem::path& file) {
       // Last resort (an allocation VTK could not make); the checks above should prevent it.
       throw InputError(corruptError(file, error.what()));
     }
-    if (messages.hasErrors() || reader->GetErrorCode() != vtkErrorCode::NoError)
+    const unsigned long code = reader->GetErrorCode();
+    if (messages.hasErrors() || code != vtkErrorCode::NoError)
       throw InputError(corruptError(
-          file, messages.reason(errorCodeText(reader->GetErrorCode()))));
+          file, messages.reason(code != vtkErrorCode::NoError ? errorCodeText(code) : "")));
   }
   vtkPolyData* polyData = reader->GetOutput();
   if (polyData == nullptr) throw InputError(corruptError(file, "no PolyData in the file"));

@@ -90,15 +90,18 @@ std::vector<TimeDirectory> listTimeDirectories(const fs::path& caseDir) {
   std::error_code ec;
   fs::directory_iterator it(caseDir, ec);
   if (ec)
-    throw InputError(fmt::format("cannot list time directories of '{}': {}", caseDir.string(),
-                                 ec.message()));
-  for (const fs::directory_entry& entry : it) {
-    std::string name = entry.path().filename().string();
+    throw InputError(
+        fmt::format("cannot list time directories of '{}': {}", caseDir.string(), ec.message()));
+  for (fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
+    std::string name = it->path().filename().string();
     double value;
-    std::error_code typeError;
-    if (parseTimeName(name, value) && entry.is_directory(typeError))
+    std::error_code typeError;  // a dangling symlink is simply not a time directory
+    if (parseTimeName(name, value) && it->is_directory(typeError))
       result.push_back({value, std::move(name)});
   }
+  if (ec)
+    throw InputError(
+        fmt::format("cannot list time directories of '{}': {}", caseDir.string(), ec.message()));
   // Ties ("0.1" and "0.10") ordered by name so that the listing is reproducible.
   std::sort(result.begin(), result.end(), [](const TimeDirectory& a, const TimeDirectory& b) {
     return a.value != b.value ? a.value < b.value : a.name < b.name;
@@ -183,7 +186,8 @@ void StagedDirectory::commit() {
   std::error_code ec;
 
   // Make the contents durable before the rename publishes them.
-  for (fs::recursive_directory_iterator it(temporary_, ec), end; !ec && it != end; it.increment(ec)) {
+  for (fs::recursive_directory_iterator it(temporary_, ec), end; !ec && it != end;
+       it.increment(ec)) {
     const fs::file_status status = it->symlink_status(ec);
     if (ec) break;
     if (fs::is_regular_file(status))

@@ -18,8 +18,12 @@ namespace sph::test {
 
 namespace fs = std::filesystem;
 
+// A tutorial by name, or a test-only case of tests/case/cases (name "" + the case name).
 inline fs::path tutorialDir(const std::string& name) {
   return fs::path(SPH_SOURCE_DIR) / "tutorials" / name;
+}
+inline fs::path testCaseDir(const std::string& name) {
+  return fs::path(SPH_SOURCE_DIR) / "tests" / "case" / "cases" / name;
 }
 
 inline fs::path applicationPath(const std::string& app) {
@@ -46,12 +50,14 @@ struct RunResult {
 
 class Case {
  public:
-  // A fresh copy of tutorial `tutorial` under the build tree, named after the test.
+  // A fresh copy of tutorial `tutorial` (or, if that is "", of the test case `name`) under the
+  // build tree, named after the test.
   Case(const std::string& tutorial, const std::string& name)
       : dir_(fs::path(SPH_BINARY_DIR) / "testRuns" / name) {
     fs::remove_all(dir_);
     fs::create_directories(dir_.parent_path());
-    fs::copy(tutorialDir(tutorial), dir_, fs::copy_options::recursive);
+    fs::copy(tutorial.empty() ? testCaseDir(name) : tutorialDir(tutorial), dir_,
+             fs::copy_options::recursive);
   }
 
   // A copy of another case as it is now (results included).
@@ -72,7 +78,8 @@ class Case {
     if (dot == std::string::npos) {
       root[key] = YAML::Load(value);
     } else {
-      root[key.substr(0, dot)][key.substr(dot + 1)] = YAML::Load(value);
+      YAML::Node sub = root[key.substr(0, dot)];
+      sub[key.substr(dot + 1)] = YAML::Load(value);
     }
     YAML::Emitter out;
     out << root;

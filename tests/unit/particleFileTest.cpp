@@ -123,12 +123,12 @@ std::string inputErrorOf(Action&& action) {
   return "";
 }
 
-#define EXPECT_INPUT_ERROR(action, ...)                                      \
-  do {                                                                       \
-    const std::string message_ = inputErrorOf([&] { action; });              \
-    for (const char* word_ : {__VA_ARGS__})                                  \
-      EXPECT_NE(message_.find(word_), std::string::npos)                     \
-          << "'" << word_ << "' missing from: " << message_;                 \
+#define EXPECT_INPUT_ERROR(action, ...)                         \
+  do {                                                          \
+    const std::string message_ = inputErrorOf([&] { action; }); \
+    for (const char* word_ : {__VA_ARGS__})                     \
+      EXPECT_NE(message_.find(word_), std::string::npos)        \
+          << "'" << word_ << "' missing from: " << message_;    \
   } while (false)
 
 class ParticleFileTest : public testing::Test {
@@ -176,11 +176,13 @@ TEST_F(ParticleFileTest, BinaryRoundTripKeepsExtremeDoubles) {
   // Negative zero, subnormals, extremes: raw float64 keeps every bit pattern.
   ParticleFileData data = sampleParticles(6);
   data.velocity[0] = {-0.0, std::numeric_limits<double>::denorm_min(), -1e-310};
-  data.velocity[1] = {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 1e-300};
+  data.velocity[1] = {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                      1e-300};
   data.pressure[2] = -0.0;
   data.density[3] = std::numeric_limits<double>::min();
   data.id = {0, 1, 2, 3, std::int64_t{1} << 40, std::numeric_limits<std::int64_t>::max()};
-  data.body = {std::numeric_limits<std::int32_t>::min(), -1, 0, 1, 7, std::numeric_limits<std::int32_t>::max()};
+  data.body = {std::numeric_limits<std::int32_t>::min(), -1, 0, 1, 7,
+               std::numeric_limits<std::int32_t>::max()};
   data.time = 1e-300;
   data.dimension = 3;
   writeParticles(dir_ / "p.vtp", data);
@@ -243,8 +245,10 @@ TEST_F(ParticleFileTest, FileLayoutIsWhatParaViewExpects) {
   EXPECT_EQ(binary.find("compressor="), std::string::npos);
   EXPECT_NE(binary.find(R"(NumberOfPoints="10")"), std::string::npos);
   EXPECT_NE(binary.find(R"(NumberOfVerts="10")"), std::string::npos);
-  EXPECT_NE(binary.find(R"(type="Float64" Name="TimeValue" NumberOfTuples="1")"), std::string::npos);
-  EXPECT_NE(binary.find(R"(type="Float64" Name="velocity" NumberOfComponents="3")"), std::string::npos);
+  EXPECT_NE(binary.find(R"(type="Float64" Name="TimeValue" NumberOfTuples="1")"),
+            std::string::npos);
+  EXPECT_NE(binary.find(R"(type="Float64" Name="velocity" NumberOfComponents="3")"),
+            std::string::npos);
   EXPECT_NE(binary.find(R"(type="UInt8" Name="kind")"), std::string::npos);
   EXPECT_NE(binary.find(R"(type="Int32" Name="body")"), std::string::npos);
   EXPECT_NE(binary.find(R"(type="Int64" Name="id")"), std::string::npos);
@@ -263,7 +267,8 @@ TEST_F(ParticleFileTest, OtherNumericTypesAreConverted) {
   std::string ascii = written(sampleParticles(20, 5), {.binary = false});
   ascii = replaceOnce(ascii, R"(type="Int64" Name="id")", R"(type="Float64" Name="id")");
   ascii = replaceOnce(ascii, R"(type="UInt8" Name="kind")", R"(type="Int32" Name="kind")");
-  ascii = replaceOnce(ascii, R"(type="Float64" Name="density")", R"(type="Float32" Name="density")");
+  ascii =
+      replaceOnce(ascii, R"(type="Float64" Name="density")", R"(type="Float32" Name="density")");
   const ParticleFileData expected = sampleParticles(20, 5);
   const ParticleFileData read = readAsFile(ascii);
   EXPECT_EQ(read.id, expected.id);
@@ -347,9 +352,9 @@ TEST_F(ParticleFileTest, DamagedHeaderIsRefusedBeforeVtkSeesIt) {
   EXPECT_INPUT_ERROR(readAsFile(replaceOnce(bytes, "</PointData>", "</PointDat>")),
                      "corrupt or truncated VTK file");
   // One NUL too many in the body names makes VTK write past its string array.
-  EXPECT_INPUT_ERROR(readAsFile(replaceOnce(bytes, std::string("walls\0", 6),
-                                            std::string("wa\0ls\0", 6))),
-                     "corrupt or truncated VTK file", "bodyNames");
+  EXPECT_INPUT_ERROR(
+      readAsFile(replaceOnce(bytes, std::string("walls\0", 6), std::string("wa\0ls\0", 6))),
+      "corrupt or truncated VTK file", "bodyNames");
   const std::string ascii = written(sampleParticles(50), {.binary = false});
   EXPECT_INPUT_ERROR(readAsFile(replaceOnce(ascii, "119 97 108 108 115 0", "119 97 0 108 115 0")),
                      "corrupt or truncated VTK file", "bodyNames");
@@ -455,13 +460,15 @@ TEST_F(ParticleFileTest, WriteIntoMissingDirectoryThrows) {
   const std::string name = file.string();
   EXPECT_INPUT_ERROR(writeParticles(file, sampleParticles(5)), "cannot write", name.c_str(),
                      "No such file or directory");
-  EXPECT_INPUT_ERROR(writeParticles(dir_, sampleParticles(5)), "cannot write", "not a regular file");
+  EXPECT_INPUT_ERROR(writeParticles(dir_, sampleParticles(5)), "cannot write",
+                     "not a regular file");
 }
 
 TEST_F(ParticleFileTest, InconsistentDataIsNotWritten) {
   ParticleFileData data = sampleParticles(5);
   data.mass.pop_back();
-  EXPECT_INPUT_ERROR(writeParticles(dir_ / "p.vtp", data), "cannot write", "'mass' has 4 values for 5 particles");
+  EXPECT_INPUT_ERROR(writeParticles(dir_ / "p.vtp", data), "cannot write",
+                     "'mass' has 4 values for 5 particles");
   data = sampleParticles(5);
   data.bodyNames[1] = std::string("wa\0lls", 6);
   EXPECT_INPUT_ERROR(writeParticles(dir_ / "p.vtp", data), "cannot write", "NUL");
@@ -485,17 +492,21 @@ int writeUnderFileSizeLimit(const fs::path& file, const fs::path& text) {
   const rlimit limit{64 * 1024, 64 * 1024};
   if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) return 10;
   int failures = 0;
-  try {
-    writeParticles(file, sampleParticles(20000));
-  } catch (const InputError& error) {
-    failures += std::string(error.what()).starts_with("cannot write '" + file.string() + "'");
+  // Ascii included: VTK 9.1 itself crashes when an ascii write fails part way.
+  for (WriteOptions options : {WriteOptions{}, WriteOptions{.binary = true, .compressed = true},
+                               WriteOptions{.binary = false}}) {
+    try {
+      writeParticles(file, sampleParticles(20000), options);
+    } catch (const InputError& error) {
+      failures += std::string(error.what()).starts_with("cannot write '" + file.string() + "'");
+    }
   }
   try {
     writeFileAtomically(text, std::string(1 << 20, 'x'));
   } catch (const InputError& error) {
     failures += std::string(error.what()).find("File too large") != std::string::npos;
   }
-  return failures == 2 ? 0 : 1;
+  return failures == 4 ? 0 : 1;
 }
 
 int writeAsNobody(const fs::path& locked) {
@@ -561,9 +572,9 @@ TEST(TimeName, UsesTheGeneralFormat) {
 }
 
 TEST_F(ParticleFileTest, ListTimeDirectoriesKeepsOnlyNumericDirectories) {
-  for (const char* name : {"10", "0.1", "0", "2", "0.05", "1e-05", "0.1.tmp", "0.1.failed",
-                           "0.1.old", "constant", "system", "postProcessing", "1.5x", "inf",
-                           "nan", " 1", "+1", ""})
+  for (const char* name :
+       {"10", "0.1", "0", "2", "0.05", "1e-05", "0.1.tmp", "0.1.failed", "0.1.old", "constant",
+        "system", "postProcessing", "1.5x", "inf", "nan", " 1", "+1", ""})
     if (*name) fs::create_directory(dir_ / name);
   writeBytes(dir_ / "0.2", "a file, not a time directory");
   std::vector<std::string> names;
@@ -578,16 +589,20 @@ TEST_F(ParticleFileTest, ListTimeDirectoriesKeepsOnlyNumericDirectories) {
 }
 
 TEST_F(ParticleFileTest, PvdListsTimeDirectoriesWithParticlesInOrder) {
-  for (const char* name : {"0.1", "0", "0.05", "0.15", "0.15.tmp", "constant"}) fs::create_directory(dir_ / name);
-  for (const char* name : {"0.1", "0", "0.15", "0.15.tmp"}) writeBytes(dir_ / name / "particles.vtp", "x");
+  for (const char* name : {"0.1", "0", "0.05", "0.15", "0.15.tmp", "constant"})
+    fs::create_directory(dir_ / name);
+  for (const char* name : {"0.1", "0", "0.15", "0.15.tmp"})
+    writeBytes(dir_ / name / "particles.vtp", "x");
   writePvd(dir_);
   EXPECT_EQ(readBytes(dir_ / "particles.pvd"),
             "<?xml version=\"1.0\"?>\n"
             "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
             "  <Collection>\n"
             "    <DataSet timestep=\"0\" group=\"\" part=\"0\" file=\"0/particles.vtp\"/>\n"
-            "    <DataSet timestep=\"0.10000000000000001\" group=\"\" part=\"0\" file=\"0.1/particles.vtp\"/>\n"
-            "    <DataSet timestep=\"0.14999999999999999\" group=\"\" part=\"0\" file=\"0.15/particles.vtp\"/>\n"
+            "    <DataSet timestep=\"0.10000000000000001\" group=\"\" part=\"0\" "
+            "file=\"0.1/particles.vtp\"/>\n"
+            "    <DataSet timestep=\"0.14999999999999999\" group=\"\" part=\"0\" "
+            "file=\"0.15/particles.vtp\"/>\n"
             "  </Collection>\n"
             "</VTKFile>\n");
   EXPECT_FALSE(fs::exists(dir_ / "particles.pvd.tmp"));
@@ -595,8 +610,11 @@ TEST_F(ParticleFileTest, PvdListsTimeDirectoriesWithParticlesInOrder) {
   // Rewritten when a time is added.
   writeBytes(dir_ / "0.05" / "particles.vtp", "x");
   writePvd(dir_);
-  EXPECT_NE(readBytes(dir_ / "particles.pvd").find("timestep=\"0.050000000000000003\" group=\"\" part=\"0\" file=\"0.05/particles.vtp\"/>\n    <DataSet timestep=\"0.10000000000000001\""),
-            std::string::npos);
+  EXPECT_NE(
+      readBytes(dir_ / "particles.pvd")
+          .find("timestep=\"0.050000000000000003\" group=\"\" part=\"0\" "
+                "file=\"0.05/particles.vtp\"/>\n    <DataSet timestep=\"0.10000000000000001\""),
+      std::string::npos);
 }
 
 TEST_F(ParticleFileTest, WriteFileAtomicallyReplacesContent) {

@@ -1,0 +1,114 @@
+// The other code paths a user can switch on: the Shepard filter, the Wendland kernel, a faster
+// gate, 3D, and the breakdown path (exit code 2, last good state kept, restart from it).
+#include <cmath>
+
+#include "caseRunner.h"
+#include "postProcess/frontTracking.h"
+
+namespace sph::test {
+
+namespace {
+
+double boreAt(const Case& c, const std::string& time) {
+  const io::ParticleFileData p = c.particles(time);
+  postProcess::FrontSettings s;
+  s.bedLevel = p.bedLevel;
+  s.threshold = 0.04;
+  return postProcess::trackFront(p, s).bore;
+}
+
+struct Variant {
+  std::string name, dictionary, key, value, logLine;
+};
+
+class WetDamBreakVariant : public ::testing::TestWithParam<Variant> {};
+
+// Each variant of the source study runs to 0.3 s, says in its log that the model is active,
+// and moves the bore as far as the reference run within the same physical window.
+TEST_P(WetDamBreakVariant, RunsAndMovesTheBore) {
+  const Variant& v = GetParam();
+  Case c("wetDamBreak", "variant_" + v.name);
+  c.set("system/controlDict", "endTime", "0.3");
+  c.set("system/controlDict", "writeInterval", "0.1");
+  c.set(v.dictionary, v.key, v.value);
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  EXPECT_NE(r.output.find(v.logLine), std::string::npos) << "log lacks '" << v.logLine << "'";
+  const double bore = boreAt(c, "0.3");
+  std::cout << v.name << ": bore at 0.3 s " << bore << " m\n";
+  EXPECT_GT(bore, 0.55);
+  EXPECT_LT(bore, 0.85);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SourceStudy, WetDamBreakVariant,
+    ::testing::Values(
+        Variant{"shepard", "system/sphSchemes", "densityFilter.model", "shepard",
+                "density filter    Shepard every 30 steps"},
+        Variant{"wendland", "system/sphSchemes", "kernel", "wendlandC2", "kernel            wendlandC2"},
+        Variant{"gate2", "constant/motionProperties", "gate.velocity", "[0, 0, 2.0]",
+                "gate.velocity: [0, 0, 2]"}),
+    [](const auto& info) { return info.param.name; });
+
+}  // namespace
+
+// 3D: a small tank at rest keeps still and hydrostatic.
+TEST(StillWater3D, StaysAtRest) {
+  Case c("", "stillWater3D");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  c.set("system/controlDict", "endTime", "0.3");
+  c.set("system/controlDict", "writeInterval", "0.1");
+  const RunResult r = c.run("sphFoam");
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  EXPECT_NE(r.output.find("3D"), std::string::npos);
+  const io::ParticleFileData p = c.particles("0.3");
+  ASSERT_EQ(p.dimension, 3);
+  const double g = 9.81, H = 0.1;
+  double maxSpeed = 0.0, sumSpeed2 = 0.0;
+  int fluid = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != 0) continue;
+    const auto& v = p.velocity[i];
+    const double speed2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    maxSpeed = std::max(maxSpeed, std::sqrt(speed2));
+    sumSpeed2 += speed2;
+    ++fluid;
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GT(p.position[i][a], 0.0);
+      EXPECT_LT(p.position[i][a], 0.2);
+    }
+  }
+  const double rmsSpeed = std::sqrt(sumSpeed2 / fluid);
+  std::cout << "3D tank at 0.3 s: rms fluid speed " << rmsSpeed << " m/s, max " << maxSpeed
+            << " m/s (sqrt(gH) = " << std::sqrt(g * H) << " m/s)\n";
+  // Spurious kinetic energy of the settling hydrostatic start: rms speed below 1% of the
+  // shallow-water wave speed sqrt(g H) (1 cm/s). The fastest particles are the vertical
+  // corner columns of the box, where two walls' boundary particles meet; they stay below 10%.
+  EXPECT_LT(rmsSpeed, 0.01 * std::sqrt(g * H));
+  EXPECT_LT(maxSpeed, 0.10 * std::sqrt(g * H));
+}
+
+// A density bound that the first step must violate: sphFoam stops with exit code 2, keeps
+// the last good state as a normal time directory and the broken one in <time>.failed/.
+TEST(Breakdown, StopsWithExitCodeTwoAndKeepsTheLastGoodState) {
+  Case c("wetDamBreak", "breakdown");
+  c.set("system/sphSchemes", "densityLimits", "[0.999, 1.0001]");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  EXPECT_EQ(r.exitCode, 2) << r.errors;
+  EXPECT_NE(r.errors.find("numerical breakdown"), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("outside [999"), std::string::npos) << r.errors;
+  // The initial state is the last good one: still the only time directory.
+  ASSERT_EQ(c.times().size(), 1u);
+  bool failedFound = false;
+  for (const auto& e : fs::directory_iterator(c.dir())) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 7 && name.substr(name.size() - 7) == ".failed") {
+      failedFound = fs::exists(e.path() / "particles.vtp");
+    }
+  }
+  EXPECT_TRUE(failedFound) << "no <time>.failed/particles.vtp";
+}
+
+}  // namespace sph::test

@@ -680,8 +680,8 @@ class LayoutCheck {
   }
 
   void countTokens(const XmlElement& element, ArrayLayout& array) const {
-    std::int64_t tokens = 0, zeros = 0;
-    std::string_view last;
+    const bool strings = array.type == "String";
+    std::int64_t tokens = 0, zeros = 0, value = -1;
     for (std::string_view text : element.text) {
       std::size_t i = 0;
       while (i < text.size()) {
@@ -690,24 +690,27 @@ class LayoutCheck {
         while (i < text.size() && !isSpace(text[i])) ++i;
         if (i == start) continue;
         ++tokens;
-        last = text.substr(start, i - start);
-        if (last == "0") ++zeros;
+        const std::string_view token = text.substr(start, i - start);
+        auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+        if (error != std::errc() || end != token.data() + token.size()) value = -1;
+        if (!strings) continue;
+        // Strings are written as character codes, each string ended by a 0. VTK stores one
+        // string per 0 without checking that there is room for it, so count them as VTK would.
+        if (error != std::errc() || end != token.data() + token.size() || value < -128 ||
+            value > 255)
+          bad(fmt::format("{} holds '{}', not a character code", array.where, token));
+        zeros += value == 0;
       }
     }
     array.count = tokens;
-    if (array.type == "String") {
-      // Strings are written as character codes, each ended by a 0. VTK stores one string per 0
-      // without checking that there is room for it.
-      if (zeros != array.values || (tokens > 0 && last != "0"))
+    if (strings) {
+      if (zeros != array.values || (tokens > 0 && value != 0))
         bad(fmt::format("{} holds {} strings, expected {}", array.where, zeros, array.values));
       return;
     }
     if (array.values >= 0 && tokens != array.values)
       bad(fmt::format("{} has {} values, expected {}", array.where, tokens, array.values));
-    std::int64_t value;
-    auto [end, error] = std::from_chars(last.data(), last.data() + last.size(), value);
-    if (!last.empty() && error == std::errc() && end == last.data() + last.size())
-      array.lastValue = value;
+    array.lastValue = value;  // the cell offsets' end, -1 if not an integer
   }
 
   void checkInformationKey(const XmlElement& key, const std::string& where) const {

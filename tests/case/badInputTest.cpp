@@ -28,6 +28,9 @@ struct BadInput {
   std::vector<std::string> expected;   // fragments of the one-line error
 };
 
+// Test names in ctest output, instead of a byte dump of the parameter.
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+
 // A wet-bed case with its initial particles already made, so that sphFoam's checks are reached.
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 

@@ -21,6 +21,8 @@ struct Variant {
   std::string name, dictionary, key, value, logLine;
 };
 
+void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+
 class WetDamBreakVariant : public ::testing::TestWithParam<Variant> {};
 
 // Each variant of the source study runs to 0.3 s, says in its log that the model is active,

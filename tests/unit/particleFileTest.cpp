@@ -356,8 +356,44 @@ TEST_F(ParticleFileTest, DamagedHeaderIsRefusedBeforeVtkSeesIt) {
       readAsFile(replaceOnce(bytes, std::string("walls\0", 6), std::string("wa\0ls\0", 6))),
       "corrupt or truncated VTK file", "bodyNames");
   const std::string ascii = written(sampleParticles(50), {.binary = false});
-  EXPECT_INPUT_ERROR(readAsFile(replaceOnce(ascii, "119 97 108 108 115 0", "119 97 0 108 115 0")),
+  EXPECT_INPUT_ERROR(readAsFile(replaceOnce(ascii, "119 97 108 108 115 0", "119 97 00 108 115 0")),
                      "corrupt or truncated VTK file", "bodyNames");
+}
+
+TEST_F(ParticleFileTest, RandomDamageNeverCrashes) {
+  // A small fixed-seed fuzz: every damaged file is either refused with an InputError or read.
+  // (Longer runs of the same mutations found the crashes the structure check now prevents.)
+  std::mt19937 random(2024);
+  for (WriteOptions options : {WriteOptions{}, WriteOptions{.binary = true, .compressed = true},
+                               WriteOptions{.binary = false}}) {
+    const std::string bytes = written(sampleParticles(30, 8), options);
+    const std::size_t header = std::min(bytes.find("<AppendedData"), bytes.size());
+    for (int trial = 0; trial < 300; ++trial) {
+      std::string damaged = bytes;
+      for (int edit = 0, edits = 1 + static_cast<int>(random() % 3); edit < edits; ++edit) {
+        // Mostly in the header, where VTK trusts what it reads.
+        const std::size_t at = random() % (random() % 4 ? header : damaged.size());
+        switch (random() % 4) {
+          case 0:
+            damaged[at] = static_cast<char>(random());
+            break;
+          case 1:
+            damaged.erase(at, 1 + random() % 8);
+            break;
+          case 2:
+            damaged.insert(at, 1, static_cast<char>(random()));
+            break;
+          default:
+            damaged.insert(at, std::to_string(random()));
+            break;
+        }
+      }
+      try {
+        readAsFile(damaged);
+      } catch (const InputError&) {
+      }
+    }
+  }
 }
 
 TEST_F(ParticleFileTest, MissingOrMisshapenArraysAreRefused) {

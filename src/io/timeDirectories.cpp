@@ -198,26 +198,22 @@ void StagedDirectory::commit() {
   if (ec) throw InputError(writeError(temporary_, ec.message()));
   syncPath(temporary_, true);
 
-  // Replace an existing directory: it is moved aside first because rename() cannot replace a
-  // non-empty directory.
-  const fs::path old = withSuffix(final_, ".old");
+  // Replace an existing directory by swapping the two atomically (renameat2 RENAME_EXCHANGE),
+  // so that at every instant <final> is either the old or the new complete directory; the old
+  // one, now under the temporary name, is then removed.
   const bool replacing = fs::exists(fs::symlink_status(final_, ec));
   if (replacing) {
-    fs::remove_all(old, ec);
-    if (ec) throw InputError(writeError(old, ec.message()));
-    fs::rename(final_, old, ec);
+    if (::renameat2(AT_FDCWD, temporary_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) != 0) {
+      throw InputError(writeError(final_, std::strerror(errno)));
+    }
+  } else {
+    fs::rename(temporary_, final_, ec);
     if (ec) throw InputError(writeError(final_, ec.message()));
   }
-  fs::rename(temporary_, final_, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    if (replacing) fs::rename(old, final_, ec);  // put the previous directory back
-    throw InputError(writeError(final_, reason));
-  }
   committed_ = true;
-  // The new directory is in place; a leftover "<final>.old" is not a time directory and the
-  // next commit of this name removes it, so a failure here is not worth failing the run for.
-  if (replacing) fs::remove_all(old, ec);
+  // The new directory is in place; a leftover "<final>.tmp" is not a time directory and the
+  // next staging of this name removes it, so a failure here is not worth failing the run for.
+  if (replacing) fs::remove_all(temporary_, ec);
   syncPath(parentOf(final_), true);
 }
 

@@ -9,6 +9,7 @@
 #include <bit>
 #include <csignal>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -137,6 +138,9 @@ class ParticleFileTest : public testing::Test {
     const auto* test = testing::UnitTest::GetInstance()->current_test_info();
     dir_ = fs::temp_directory_path() /
            (std::string("particleFileTest-") + std::to_string(::getpid()) + "-" + test->name());
+    // A death-test child re-runs the test in a new process and never reaches TearDown: it
+    // works in its parent's directory, which the parent removes.
+    if (const char* parentDir = std::getenv(parentDirVariable)) dir_ = parentDir;
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -160,6 +164,17 @@ class ParticleFileTest : public testing::Test {
     return readParticles(file);
   }
 
+  // Runs the death-test statement in a fresh process ("threadsafe": VTK may have started
+  // threads here) that shares this test's directory.
+  template <class Statement>
+  void expectChildSucceeds(Statement&& statement) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    ::setenv(parentDirVariable, dir_.c_str(), 1);
+    EXPECT_EXIT(std::_Exit(statement()), testing::ExitedWithCode(0), "");
+    ::unsetenv(parentDirVariable);
+  }
+
+  static constexpr const char* parentDirVariable = "SPH_PARTICLE_FILE_TEST_DIR";
   fs::path dir_;
 };
 
@@ -572,8 +587,7 @@ TEST_F(ParticleFileTest, DiskFullDuringWriteThrows) {
   const fs::path file = dir_ / "big.vtp";
   const fs::path text = dir_ / "big.txt";
   writeFileAtomically(text, "old content");
-  GTEST_FLAG_SET(death_test_style, "threadsafe");  // VTK may have started threads
-  EXPECT_EXIT(std::_Exit(writeUnderFileSizeLimit(file, text)), testing::ExitedWithCode(0), "");
+  expectChildSucceeds([&] { return writeUnderFileSizeLimit(file, text); });
   EXPECT_EQ(readBytes(text), "old content");  // the old file survives a failed write
   EXPECT_FALSE(fs::exists(dir_ / "big.txt.tmp"));
 }
@@ -584,8 +598,7 @@ TEST_F(ParticleFileTest, UnwritableDirectoryThrows) {
   fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                               fs::perms::group_exec | fs::perms::others_read |
                               fs::perms::others_exec);
-  GTEST_FLAG_SET(death_test_style, "threadsafe");  // VTK may have started threads
-  EXPECT_EXIT(std::_Exit(writeAsNobody(locked)), testing::ExitedWithCode(0), "");
+  expectChildSucceeds([&] { return writeAsNobody(locked); });
 }
 
 // ------------------------------------------------------------------------------------------

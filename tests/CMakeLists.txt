@@ -23,7 +23,7 @@ sph_unit_test(cellListTest unit/cellListTest.cpp LIBS sphNeighbours)
 # End-to-end case tests: run the applications on copies of the tutorials (label "case").
 function(sph_case_test name source)
   add_executable(${name} case/${source})
-  target_link_libraries(${name} PRIVATE sphPostProcess sphIo yaml-cpp GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE sphPostProcess sphIo yaml-cpp fmt::fmt GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/case)
   target_compile_definitions(${name} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${CMAKE_BINARY_DIR}")

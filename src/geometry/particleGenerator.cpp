@@ -59,6 +59,23 @@ class PointHash {
   }
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
+  // Calls f(index, squared distance) for every stored point within radius of p.
+  template <typename F>
+  void forEachWithin(const Point& p, double radius, F&& f) const {
+    const auto c = coords(p);
+    const long reach = static_cast<long>(std::ceil(radius / cell_));
+    for (long i = -reach; i <= reach; ++i)
+      for (long j = -reach; j <= reach; ++j)
+        for (long k = -reach; k <= reach; ++k) {
+          auto it = cells_.find(pack(c[0] + i, c[1] + j, c[2] + k));
+          if (it == cells_.end()) continue;
+          for (const auto& [q, index] : it->second) {
+            const double d2 = (q - p).squaredNorm();
+            if (d2 < radius * radius) f(index, d2);
+          }
+        }
+  }
+
  private:
   std::array<long, 3> coords(const Point& p) const {
     return {static_cast<long>(std::floor(p[0] / cell_)), static_cast<long>(std::floor(p[1] / cell_)),
@@ -244,16 +261,27 @@ io::ParticleFileData generateParticles(const Geometry& g, const Tait& eos, doubl
     report.blocks.push_back(br);
   }
 
-  // Boundary particles take the hydrostatic density of the water beside them.
+  // Boundary particles take the hydrostatic density of the water beside them: the nearest
+  // fluid particle's block surface; between equally near blocks (under a gate, say) the
+  // shallower one, so that no boundary particle starts pushing on the water it borders.
   std::unordered_map<std::size_t, double> surfaceByIndex;
   for (std::size_t k = 0; k < fluidIndex.size(); ++k) surfaceByIndex[fluidIndex[k]] = surfaceOfFluid[k];
   const double rhoGOverB = eos.rho0 * gravity / eos.B;
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (out.kind[i] == 0) continue;
     const Point p(out.position[i][0], out.position[i][1], out.position[i][2]);
-    const std::size_t near = fluid.nearest(p, 3.0 * dx);
-    if (near == PointHash::npos) continue;
-    const double depth = surfaceByIndex[near] - p[2];
+    double nearest2 = std::numeric_limits<double>::infinity();
+    double surface = -std::numeric_limits<double>::infinity();
+    fluid.forEachWithin(p, 3.0 * dx, [&](std::size_t index, double d2) {
+      const double s = surfaceByIndex[index];
+      if (d2 < nearest2 * (1.0 - 1e-9)) {
+        nearest2 = d2;
+        surface = s;
+      } else if (d2 <= nearest2 * (1.0 + 1e-9)) {
+        surface = std::min(surface, s);
+      }
+    });
+    const double depth = surface - p[2];
     if (depth > 0.0) {
       out.density[i] = eos.rho0 * std::pow(1.0 + rhoGOverB * depth, 1.0 / eos.gamma);
       out.pressure[i] = eos.pressure(out.density[i]);

@@ -30,6 +30,7 @@ double referenceDepth(const Geometry& g);
 // Throws InputError if a fluid block crosses a wall (touching one is fine).
 void checkBlocksAgainstWalls(const Geometry& g, const std::string& dictFile);
 
+// gravity: the downward vertical acceleration (m/s^2) of the hydrostatic start.
 io::ParticleFileData generateParticles(const Geometry& g, const Tait& eos, double gravity,
                                        GenerationReport& report);
 

@@ -63,7 +63,16 @@ int preProcessMain(int argc, char** argv) {
         "covered by walls)", dict.fileName());
     if (!(H > 0.0)) throw InputError(noFluid);
     const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
-    const FluidProperties fluid = readFluidProperties(fluidDict, H);
+    const FluidProperties fluid = readFluidProperties(fluidDict, H, geometry.dimension);
+    // The hydrostatic start measures depth along z, with the vertical part of gravity.
+    if (!(fluid.g[2] < 0.0)) {
+      throw InputError(fmt::format("{}: g: the hydrostatic start needs gravity pointing down "
+                                   "(negative z component), got [{}, {}, {}]", fluidDict.fileName(),
+                                   fluid.g[0], fluid.g[1], fluid.g[2]));
+    }
+    if (fluid.g[0] != 0.0 || fluid.g[1] != 0.0) {
+      log::warning("g has horizontal components: the hydrostatic start uses only g_z = {}", fluid.g[2]);
+    }
     log::settings(dict.fileName(), dict.settings());
     log::settings(fluidDict.fileName(), fluidDict.settings());
     log::info("Speed of sound c0 = {:.6g} m/s ({}), B = {:.6g} Pa\n", fluid.c0, fluid.c0Origin,
@@ -71,7 +80,7 @@ int preProcessMain(int argc, char** argv) {
 
     geometry::GenerationReport report;
     io::ParticleFileData data =
-        geometry::generateParticles(geometry, fluid.equationOfState(), fluid.gravityMagnitude(), report);
+        geometry::generateParticles(geometry, fluid.equationOfState(), -fluid.g[2], report);
     if (std::count(data.kind.begin(), data.kind.end(), std::uint8_t{0}) == 0) {
       throw InputError(noFluid);
     }

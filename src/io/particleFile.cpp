@@ -963,9 +963,9 @@ class ParticleFileReader {
     readIds(data.id);
     readPositions(data.position, data.id);
     readVector("velocity", data.velocity, data.id);
-    readScalar("density", data.density, data.id);
+    readScalar("density", data.density, data.id, true);
     readScalar("pressure", data.pressure, data.id);
-    readScalar("mass", data.mass, data.id);
+    readScalar("mass", data.mass, data.id, true);
     readInteger("kind", data.kind, data.id);
     for (std::size_t i = 0; i < data.kind.size(); ++i)
       if (data.kind[i] > 2)
@@ -1065,13 +1065,18 @@ class ParticleFileReader {
                                      std::isnan(value) ? "NaN" : "infinity", name, id)));
   }
 
+  // positive: density and mass must be > 0 (a state the solver can start from).
   void readScalar(const char* name, std::vector<double>& out,
-                  const std::vector<std::int64_t>& ids) const {
+                  const std::vector<std::int64_t>& ids, bool positive = false) const {
     vtkDataArray* array = pointArray(name, 1);
     out.resize(static_cast<std::size_t>(n_));
     for (vtkIdType i = 0; i < n_; ++i) {
       const double v = array->GetComponent(i, 0);
       if (!std::isfinite(v)) throwNotFinite(name, v, ids[static_cast<std::size_t>(i)]);
+      if (positive && !(v > 0.0)) {
+        throw InputError(readError(file_, fmt::format("'{}' of particle id {} is {}: it must be > 0",
+                                                      name, ids[static_cast<std::size_t>(i)], v)));
+      }
       out[static_cast<std::size_t>(i)] = v;
     }
   }

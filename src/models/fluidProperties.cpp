@@ -10,12 +10,15 @@ double FluidProperties::gravityMagnitude() const {
   return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
 }
 
-FluidProperties readFluidProperties(const Dictionary& dict, double referenceDepth) {
+FluidProperties readFluidProperties(const Dictionary& dict, double referenceDepth, int dimension) {
   dict.allowOnly({"rho0", "gamma", "c0", "c0Coefficient", "g"});
   FluidProperties p;
   p.rho0 = dict.scalar("rho0", Bounds::positive());
   p.gamma = dict.scalar("gamma", 7.0, Bounds::leftOpen(1.0, 20.0));
   const auto g = dict.scalarList("g", std::vector<double>{0.0, 0.0, -9.81}, {3});
+  if (dimension == 2 && g[1] != 0.0) {
+    dict.fail("g", fmt::format("a 2D case lives in the x-z plane, so the y component must be 0, got {}", g[1]));
+  }
   p.g = {g[0], g[1], g[2]};
   if (dict.found("c0") && dict.found("c0Coefficient")) {
     dict.fail("c0Coefficient", "give either c0 or c0Coefficient, not both");

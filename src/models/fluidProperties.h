@@ -20,7 +20,8 @@ struct FluidProperties {
 };
 
 // Reads the dictionary. c0 is given directly (`c0`) or as `c0Coefficient` x sqrt(|g| H) with H
-// the deepest water column of the case (referenceDepth, from the particles).
-FluidProperties readFluidProperties(const Dictionary& dict, double referenceDepth);
+// the deepest water column of the case (referenceDepth, from the particles). In 2D (the x-z
+// plane) g must have no y component.
+FluidProperties readFluidProperties(const Dictionary& dict, double referenceDepth, int dimension);
 
 }  // namespace sph

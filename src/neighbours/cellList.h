@@ -38,8 +38,15 @@ class CellList {
       stride_[a] = static_cast<std::uint32_t>(nCells_);
       length_[a] = L;
       nCells_ *= static_cast<std::size_t>(n);
+      // Cell keys are 32-bit and the cell array is dense: refuse what would not fit.
+      if (nCells_ > maxCells) {
+        throw InputError(fmt::format("the domain needs more than {} cells of {} m: make it "
+                                     "smaller or the particle spacing larger", maxCells, minCellSize));
+      }
     }
   }
+
+  static constexpr std::size_t maxCells = std::size_t{1} << 28;  // 1 GiB of cell starts
 
   std::size_t cellCount() const { return nCells_; }
 
@@ -49,13 +56,12 @@ class CellList {
   std::uint32_t cellOf(const Vec<Dim>& p) const {
     std::uint32_t key = 0;
     for (int a = 0; a < Dim; ++a) {
-      int c = static_cast<int>(std::floor((p[a] - domain_.min[a]) / size_[a]));
-      if (domain_.periodic[a]) {
-        // Positions are wrapped into [min, max); rounding may still give -1 or n.
-        c = std::clamp(c, 0, counts_[a] - 1);
-      } else {
-        c = std::clamp(c, 0, counts_[a] - 1);
-      }
+      // Clamped in floating point first: far-away (or non-finite) positions must not overflow.
+      // On a periodic axis positions are wrapped into [min, max); rounding may still give -1
+      // or n, and predicted half-step positions may overshoot slightly: the border cell and
+      // the periodic shift of its stencil keep those exact too.
+      const double cell = std::floor((p[a] - domain_.min[a]) / size_[a]);
+      const int c = cell >= 0.0 ? static_cast<int>(std::min(cell, static_cast<double>(counts_[a] - 1))) : 0;
       key += static_cast<std::uint32_t>(c) * stride_[a];
     }
     return key;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <map>
 #include <optional>
 
 #include <omp.h>
@@ -33,7 +34,11 @@ namespace {
 
 std::atomic<int> pendingSignal{0};
 
-extern "C" void onSignal(int signal) { pendingSignal = signal; }
+// The first signal asks for a clean stop after the current step; a second one kills.
+extern "C" void onSignal(int signal) {
+  pendingSignal = signal;
+  std::signal(signal, SIG_DFL);
+}
 
 // Everything read from the case before the time loop starts.
 struct CaseInput {
@@ -42,6 +47,8 @@ struct CaseInput {
   fs::file_time_type controlDictStamp;
   io::ParticleFileData start;
   TimeState startTime;
+  std::string startName;
+  bool finished = false;  // the latest time is at endTime already
   FluidProperties fluid;
   ModelSettings models;
   std::optional<Dictionary> motionDict;
@@ -80,13 +87,18 @@ CaseInput readCase(const fs::path& caseDir) {
   const fs::path startDir = caseDir / start.name;
   in.start = io::readParticles(startDir / "particles.vtp");
   in.startTime = readTimeState(startDir, start.value);
-  if (in.control.endTime <= in.startTime.value) {
+  in.startName = start.name;
+  // Restarting a finished case from its latest time has nothing left to do (as in OpenFOAM);
+  // an explicit start at or after endTime is a mistake.
+  in.finished = in.control.startFrom == RunControl::StartFrom::latestTime &&
+                in.control.endTime <= in.startTime.value;
+  if (!in.finished && in.control.endTime <= in.startTime.value) {
     controlDict.fail("endTime", fmt::format("must be after the start time {} ({}), got {}",
                                             start.name, in.startTime.value, in.control.endTime));
   }
 
   const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
-  in.fluid = readFluidProperties(fluidDict, in.start.referenceDepth);
+  in.fluid = readFluidProperties(fluidDict, in.start.referenceDepth, in.start.dimension);
   const Dictionary schemesDict = Dictionary::read(caseDir / "system" / "sphSchemes");
   in.models = readModelSettings(schemesDict);
   const fs::path motionFile = caseDir / "constant" / "motionProperties";
@@ -123,7 +135,13 @@ class TimeLoop {
     }
 
     metadata_ = in_.start;  // keeps the field data; particle arrays are refilled at each write
+    lastWrittenTime_ = in_.startTime.value;
     sim_.emplace(std::move(setup), std::move(particles), in_.startTime.value, in_.startTime.index);
+    // A start state that is already broken is bad input, not a breakdown of this run.
+    if (const std::string broken = sim_->breakdown(); !broken.empty()) {
+      throw InputError(fmt::format("{}: the start state is not sound: {}",
+                                   (in_.caseDir / in_.startName / "particles.vtp").string(), broken));
+    }
     writeSettings_ = {{in_.control.binary, in_.control.compression}, in_.control.timePrecision};
   }
 
@@ -146,14 +164,24 @@ class TimeLoop {
 
     while (true) {
       if (const int signal = pendingSignal.load()) {
-        write();
-        log::info("\nStopped by signal {} at t = {}: state written to {}", signal, sim_->time(),
+        writeIfNew();
+        log::info("\nStopped by signal {} at t = {}: state in {}", signal, sim_->time(),
                   io::timeName(sim_->time(), in_.control.timePrecision));
         exitCode = signal == SIGINT ? exitCode::interrupted : exitCode::terminated;
         break;
       }
+      checkControlDict();
+      if (in_.control.stopAt == RunControl::StopAt::writeNow) {
+        writeIfNew();
+        log::info("\nstopAt writeNow: stopped at t = {}", sim_->time());
+        break;
+      }
+      if (in_.control.stopAt == RunControl::StopAt::noWriteNow) {
+        log::info("\nstopAt noWriteNow: stopped at t = {} without writing", sim_->time());
+        break;
+      }
       if (sim_->time() >= in_.control.endTime * (1.0 - 1e-14)) {
-        if (lastWrittenTime_ != sim_->time()) write();
+        writeIfNew();
         break;
       }
       step();
@@ -165,7 +193,10 @@ class TimeLoop {
       if (isWriteStep()) {
         write();
         reportProgress(wallStart);
-        if (checkControlDict()) break;
+        if (in_.control.stopAt == RunControl::StopAt::nextWrite) {
+          log::info("\nstopAt nextWrite: stopped at t = {}", sim_->time());
+          break;
+        }
       }
     }
 
@@ -194,19 +225,19 @@ class TimeLoop {
     if (!(dt > 0.0) || !std::isfinite(dt)) {
       dt = c.deltaT;  // no constraint yet (nothing moves): take the initial step
     }
-    // Land exactly on the next write time (adjustableRunTime) and on endTime: spread the
-    // remaining interval evenly over the steps it needs, so no tiny last step appears.
-    double target = in_.control.endTime;
-    if (c.writeControl == RunControl::WriteControl::adjustableRunTime) {
-      target = std::min(target, nextWriteTime_);
-    }
+    // adjustableRunTime lands exactly on every write time: the interval left is spread evenly
+    // over the steps it needs, so no tiny last step appears. endTime is landed on the same way
+    // but only over the last two steps, so that the trajectory does not depend on endTime.
+    const bool toWrite = c.writeControl == RunControl::WriteControl::adjustableRunTime &&
+                         nextWriteTime_ <= c.endTime;
+    const double target = toWrite ? nextWriteTime_ : c.endTime;
     const double remaining = target - sim_->time();
     const double stepsLeft = std::ceil(remaining / dt * (1.0 - 1e-12));
     bool lands = false;
     if (stepsLeft <= 1.0) {
       dt = remaining;
       lands = true;
-    } else if (c.adjustTimeStep) {
+    } else if (c.adjustTimeStep && (toWrite || stepsLeft <= 2.0)) {
       dt = remaining / stepsLeft;
     }
     sim_->advance(dt);
@@ -230,11 +261,27 @@ class TimeLoop {
     fillAndWrite(sim_->particles(), {sim_->time(), sim_->stepIndex(), lastDeltaT_});
   }
 
+  // The current state, unless it is on disk already (just written, or the start state).
+  void writeIfNew() {
+    if (lastWrittenTime_ != sim_->time()) write();
+  }
+
   void fillAndWrite(const ParticleSet<Dim>& particles, const TimeState& time) {
     const Tait& eos = sim_->equationOfState();
     io::fillParticleData(particles, [&](double rho) { return eos.pressure(rho); }, metadata_);
     metadata_.time = time.value;
+    // A name already taken by another time of this run (too few digits for the step) gets
+    // more digits rather than overwriting it, as OpenFOAM does.
+    while (true) {
+      const std::string name = io::timeName(time.value, writeSettings_.timePrecision);
+      const auto taken = writtenValues_.find(name);
+      if (taken == writtenValues_.end() || taken->second == time.value) break;
+      ++writeSettings_.timePrecision;
+      log::warning("time {} needs more than {} digits: timePrecision raised to {}", time.value,
+                   writeSettings_.timePrecision - 1, writeSettings_.timePrecision);
+    }
     const std::string name = writeTimeDirectory(in_.caseDir, metadata_, time, writeSettings_);
+    writtenValues_[name] = time.value;
     lastWrittenTime_ = time.value;
     purge(name);
   }
@@ -242,10 +289,15 @@ class TimeLoop {
   // purgeWrite N keeps only the N latest time directories written by this run.
   void purge(const std::string& name) {
     if (in_.control.purgeWrite <= 0) return;
+    std::erase(written_, name);  // rewritten: it is the newest again, not a second entry
     written_.push_back(name);
     bool removed = false;
     while (static_cast<int>(written_.size()) > in_.control.purgeWrite) {
-      fs::remove_all(in_.caseDir / written_.front());
+      // Renamed first, so that a crash never leaves a half-removed time directory behind.
+      const fs::path dir = in_.caseDir / written_.front(), doomed = dir.string() + ".purge";
+      fs::remove_all(doomed);
+      fs::rename(dir, doomed);
+      fs::remove_all(doomed);
       written_.erase(written_.begin());
       removed = true;
     }
@@ -282,39 +334,44 @@ class TimeLoop {
     std::fflush(stdout);
   }
 
-  // runTimeModifiable: re-reads controlDict when it changed. A bad edit keeps the old settings
-  // and warns, as OpenFOAM does. Returns true when the run should stop now (stopAt writeNow).
-  bool checkControlDict() {
-    if (!in_.control.runTimeModifiable) return false;
+  // runTimeModifiable: re-reads controlDict when it changed (one stat per step). A bad edit
+  // keeps the old settings and warns, as OpenFOAM does. What is read takes effect at once.
+  void checkControlDict() {
+    if (!in_.control.runTimeModifiable) return;
     const fs::path file = in_.caseDir / "system" / "controlDict";
     std::error_code ec;
     const auto stamp = fs::last_write_time(file, ec);
-    if (ec || stamp == in_.controlDictStamp) return false;
+    if (ec || stamp == in_.controlDictStamp) return;
     in_.controlDictStamp = stamp;
     try {
       RunControl updated = readRunControl(Dictionary::read(file));
-      in_.control.endTime = updated.endTime;
-      in_.control.stopAt = updated.stopAt;
-      in_.control.deltaT = updated.deltaT;
-      in_.control.adjustTimeStep = updated.adjustTimeStep;
-      in_.control.cflNumber = updated.cflNumber;
-      in_.control.maxDeltaT = updated.maxDeltaT;
-      in_.control.writeInterval = updated.writeInterval;
-      in_.control.writeControl = updated.writeControl;
-      in_.control.purgeWrite = updated.purgeWrite;
+      RunControl& c = in_.control;
+      c.endTime = updated.endTime;
+      c.stopAt = updated.stopAt;
+      c.deltaT = updated.deltaT;
+      c.adjustTimeStep = updated.adjustTimeStep;
+      c.cflNumber = updated.cflNumber;
+      c.maxDeltaT = updated.maxDeltaT;
+      c.writeInterval = updated.writeInterval;
+      c.writeControl = updated.writeControl;
+      c.purgeWrite = updated.purgeWrite;
+      c.runTimeModifiable = updated.runTimeModifiable;
       nextWriteTime_ = nextWriteAfter(sim_->time());
-      log::info("Re-read {}: endTime = {}, writeInterval = {}", file.string(), updated.endTime,
-                updated.writeInterval);
+      log::info("Re-read {}: endTime = {}, writeInterval = {}, stopAt = {}", file.string(),
+                c.endTime, c.writeInterval, stopAtName(c.stopAt));
     } catch (const InputError& e) {
       log::warning("{} (keeping the previous settings)", e.what());
-      return false;
     }
-    if (in_.control.stopAt == RunControl::StopAt::writeNow ||
-        in_.control.stopAt == RunControl::StopAt::noWriteNow) {
-      return true;  // the state of this time was just written
+  }
+
+  static const char* stopAtName(RunControl::StopAt s) {
+    switch (s) {
+      case RunControl::StopAt::endTime: return "endTime";
+      case RunControl::StopAt::writeNow: return "writeNow";
+      case RunControl::StopAt::noWriteNow: return "noWriteNow";
+      case RunControl::StopAt::nextWrite: return "nextWrite";
     }
-    if (in_.control.stopAt == RunControl::StopAt::nextWrite) in_.control.endTime = nextWriteTime_;
-    return false;
+    return "";
   }
 
   CaseInput in_;
@@ -323,9 +380,10 @@ class TimeLoop {
   WriteSettings writeSettings_;
   double nextWriteTime_ = 0.0;
   double lastDeltaT_ = 0.0;
-  double lastWrittenTime_ = -1.0;
+  double lastWrittenTime_ = 0.0;          // the start state is on disk already
   long lastStepsAtWrite_ = 0;
-  std::vector<std::string> written_;
+  std::vector<std::string> written_;      // by this run, oldest first (for purgeWrite)
+  std::map<std::string, double> writtenValues_;  // name -> time, to catch name collisions
 };
 
 }  // namespace
@@ -343,6 +401,11 @@ int sphFoamMain(int argc, char** argv) {
     const fs::path caseDir = args.caseDir();
     log::banner("sphFoam", args.commandLine(), fs::absolute(caseDir).lexically_normal().string());
     CaseInput in = readCase(caseDir);
+    if (in.finished) {
+      log::info("The latest time {} is at or after endTime {}: nothing to do\nEnd", in.startName,
+                in.control.endTime);
+      return exitCode::ok;
+    }
     if (in.start.dimension == 2) return TimeLoop<2>(std::move(in)).run();
     return TimeLoop<3>(std::move(in)).run();
   } catch (const InputError& e) {

@@ -1,5 +1,9 @@
 // A restart from a time directory continues exactly as the uninterrupted run, and the output
 // is the same byte for byte on every run and for any number of threads.
+#include <string>
+
+#include <fmt/format.h>
+
 #include "caseRunner.h"
 
 namespace sph::test {
@@ -33,6 +37,58 @@ TEST(Restart, RestartFromPointOneGivesTheSameStateAtPointTwo) {
         << "particles.vtp at " << t << " differs after restart";
     EXPECT_EQ(readText(full.dir() / t / "uniform" / "time"), readText(restarted.dir() / t / "uniform" / "time"));
   }
+}
+
+// With writeControl runTime the steps do not land on write times; a restart from whatever time
+// was written still continues exactly (the time and step index come from uniform/time).
+TEST(Restart, RunTimeWriteControlRestartsExactly) {
+  Case full = wetBedTo("restart_runTime_full", 0.1);
+  full.set("system/controlDict", "writeControl", "runTime");
+  ASSERT_EQ(full.run("preProcess").exitCode, 0);
+  ASSERT_EQ(full.run("sphFoam").exitCode, 0);
+  const auto times = full.times();
+  ASSERT_EQ(times.size(), 3u);  // 0, just after 0.05, 0.1
+  EXPECT_GT(times[1].value, 0.05);
+  EXPECT_LT(times[1].value, 0.0502);
+  EXPECT_EQ(times[2].name, "0.1");
+
+  Case restarted(full, "restart_runTime_from_0.05");
+  fs::remove_all(restarted.dir() / "0.1");
+  ASSERT_EQ(restarted.run("sphFoam").exitCode, 0);
+  EXPECT_EQ(readText(full.dir() / "0.1" / "particles.vtp"), readText(restarted.dir() / "0.1" / "particles.vtp"));
+}
+
+// SIGTERM during a run: sphFoam finishes the step, writes the state, exits 143; with
+// purgeWrite 1 exactly that state survives, and a restart continues from it.
+TEST(Restart, SigtermWritesTheStateAndRestartContinues) {
+  Case c = wetBedTo("restart_sigterm", 0.3);
+  c.set("system/controlDict", "writeInterval", "0.01");
+  c.set("system/controlDict", "purgeWrite", "1");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const std::string dir = c.dir().string();
+  // Start, wait (at most 60 s) for the 0.02 directory, then send SIGTERM and collect the code.
+  const std::string script =
+      "OMP_NUM_THREADS=2 " + applicationPath("sphFoam").string() + " -case " + dir + " > " + dir +
+      "/log.sphFoam 2>&1 & pid=$!; n=0; while [ ! -d " + dir + "/0.02 ] && [ $n -lt 1200 ]; do "
+      "sleep 0.05; n=$((n+1)); done; kill -TERM $pid; wait $pid; echo $? > " + dir + "/rc";
+  ASSERT_EQ(std::system(("sh -c '" + script + "'").c_str()), 0);
+  EXPECT_EQ(readText(c.dir() / "rc"), "143\n") << readText(c.dir() / "log.sphFoam");
+  const auto times = c.times();
+  ASSERT_EQ(times.size(), 2u) << "purgeWrite 1 keeps the start and the latest written state";
+  EXPECT_EQ(times[0].name, "0");
+  EXPECT_GE(times[1].value, 0.02);
+  EXPECT_NE(readText(c.dir() / "log.sphFoam").find("Stopped by signal 15"), std::string::npos);
+
+  c.set("system/controlDict", "endTime", std::to_string(times[1].value + 0.02));
+  const RunResult r = c.run("sphFoam");
+  EXPECT_EQ(r.exitCode, 0) << r.errors;
+  // The exact time of the interrupted state (the directory name has 6 digits of it).
+  const std::string exact = readText(c.dir() / times[1].name / "uniform" / "time");
+  const auto at = exact.find("value: ");
+  ASSERT_NE(at, std::string::npos);
+  const double value = std::stod(exact.substr(at + 7));
+  EXPECT_NE(r.output.find(fmt::format("Starting time loop at t = {}", value)), std::string::npos)
+      << r.output.substr(0, 3000);
 }
 
 TEST(Determinism, SameOutputOnRepeatedRunsAndAnyThreadCount) {

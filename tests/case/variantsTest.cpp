@@ -91,26 +91,49 @@ TEST(StillWater3D, StaysAtRest) {
   EXPECT_LT(maxSpeed, 0.10 * std::sqrt(g * H));
 }
 
-// A density bound that the first step must violate: sphFoam stops with exit code 2, keeps
-// the last good state as a normal time directory and the broken one in <time>.failed/.
+// A time step far beyond the stability limit: sphFoam detects the breakdown, stops with exit
+// code 2, keeps the last good state as a normal time directory (from which a restart starts)
+// and the broken one in <time>.failed/; the start directory is not touched.
 TEST(Breakdown, StopsWithExitCodeTwoAndKeepsTheLastGoodState) {
   Case c("wetDamBreak", "breakdown");
-  c.set("system/sphSchemes", "densityLimits", "[0.999, 1.0001]");
+  c.set("system/controlDict", "adjustTimeStep", "false");
+  c.set("system/controlDict", "deltaT", "0.004");  // about 50 times the stable step
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const std::string start = readText(c.dir() / "0" / "particles.vtp");
   const RunResult r = c.run("sphFoam");
   EXPECT_EQ(r.exitCode, 2) << r.errors;
-  EXPECT_NE(r.errors.find("numerical breakdown"), std::string::npos) << r.errors;
-  EXPECT_NE(r.errors.find("outside [999"), std::string::npos) << r.errors;
-  // The initial state is the last good one: still the only time directory.
-  ASSERT_EQ(c.times().size(), 1u);
-  bool failedFound = false;
+  EXPECT_NE(r.errors.find("numerical breakdown at t = "), std::string::npos) << r.errors;
+  EXPECT_EQ(readText(c.dir() / "0" / "particles.vtp"), start) << "the start state was rewritten";
+
+  std::string failed;
   for (const auto& e : fs::directory_iterator(c.dir())) {
     const std::string name = e.path().filename().string();
-    if (name.size() > 7 && name.substr(name.size() - 7) == ".failed") {
-      failedFound = fs::exists(e.path() / "particles.vtp");
-    }
+    if (name.size() > 7 && name.substr(name.size() - 7) == ".failed") failed = name;
   }
-  EXPECT_TRUE(failedFound) << "no <time>.failed/particles.vtp";
+  ASSERT_FALSE(failed.empty()) << "no <time>.failed/";
+  EXPECT_TRUE(fs::exists(c.dir() / failed / "particles.vtp"));
+  // The last good state is the latest time directory, before the failed time, and readable.
+  const auto times = c.times();
+  ASSERT_GE(times.size(), 1u);
+  const double failedTime = std::stod(failed.substr(0, failed.size() - 7));
+  EXPECT_LT(times.back().value, failedTime);
+  EXPECT_NE(r.errors.find("last good state in " + times.back().name), std::string::npos) << r.errors;
+  const io::ParticleFileData good = c.particles(times.back().name);
+  EXPECT_GT(good.size(), 4000u);
+}
+
+// A start state that breaks the density limits is bad input (exit 1), not a breakdown: the
+// run must not rewrite the start directory as "the last good state".
+TEST(Breakdown, UnsoundStartStateIsBadInput) {
+  Case c("wetDamBreak", "unsoundStart");
+  c.set("system/sphSchemes", "densityLimits", "[0.999, 1.0001]");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const std::string start = readText(c.dir() / "0" / "particles.vtp");
+  const RunResult r = c.run("sphFoam");
+  EXPECT_EQ(r.exitCode, 1) << r.errors;
+  EXPECT_NE(r.errors.find("the start state is not sound"), std::string::npos) << r.errors;
+  EXPECT_EQ(readText(c.dir() / "0" / "particles.vtp"), start);
+  EXPECT_EQ(c.times().size(), 1u);
 }
 
 }  // namespace sph::test

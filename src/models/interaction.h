@@ -1,8 +1,9 @@
 #pragma once
 // The particle interaction loop: continuity, momentum with the pressure gradient and
 // (optionally) Monaghan's artificial viscosity, XSPH, and the pair quantity that limits the
-// time step. It gathers: each particle sums over its own neighbours and writes only its own
-// rates, so threads never write to the same particle and the sum order is fixed.
+// time step. It gathers: each particle sums over its own neighbour list and writes only its
+// own rates, so threads never write to the same particle, and the sum order (by neighbour id)
+// is fixed.
 //
 // The loop is a template over dimension, kernel and the on/off models; selectRates() picks
 // the instantiation once per run, so an inactive model is not even compiled into the loop.
@@ -15,22 +16,21 @@
 #include "models/artificialViscosity.h"
 #include "models/modelSettings.h"
 #include "models/tait.h"
-#include "neighbours/cellList.h"
+#include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
 
 namespace sph {
 
-// What one evaluation reads: the state at which the rates are wanted (current or predicted).
+// What a neighbour contributes, packed per particle so that one gather brings all of it.
 template <int Dim>
-struct InteractionInput {
-  const Vec<Dim>* position;
-  const Vec<Dim>* velocity;
-  const double* density;
-  const double* mass;
-  const Kind* kind;
-  const double* pressureOverRho2;  // P_i / rho_i^2
-  const double* soundSpeed;        // c_i
-  std::size_t size;
+struct PairState {
+  Vec<Dim> position;
+  Vec<Dim> velocity;
+  double density;
+  double mass;
+  double pressureOverRho2;  // P / rho^2
+  double soundSpeed;
+  double xsphWeight;        // 1 where XSPH counts this particle as a neighbour, else 0
 };
 
 // What one evaluation produces, per particle.
@@ -55,80 +55,102 @@ struct InteractionCoefficients {
   double xsphEpsilon;
 };
 
+// Packs the state an evaluation is taken at (current or predicted) for the pair loop.
 template <int Dim>
-using RatesFunction = void (*)(const InteractionInput<Dim>&, const CellList<Dim>&,
-                               const InteractionCoefficients&, const Vec<Dim>& gravity,
-                               Rates<Dim>&);
+void packState(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
+               const std::vector<double>& rho, const ParticleSet<Dim>& p, const Tait& eos,
+               XsphMode xsph, std::vector<PairState<Dim>>& out) {
+  const long n = static_cast<long>(x.size());
+  out.resize(x.size());
+#pragma omp parallel for schedule(static)
+  for (long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    const double r = rho[i];
+    const bool fluid = p.kind[i] == Kind::fluid;
+    out[i] = {x[i], v[i], r, p.mass[i], eos.pressure(r) / (r * r), eos.soundSpeed(r),
+              (xsph == XsphMode::all || fluid) ? 1.0 : 0.0};
+  }
+}
 
-template <int Dim, typename Kernel, bool Viscosity, XsphMode Xsph>
-void computeRates(const InteractionInput<Dim>& in, const CellList<Dim>& cells,
-                  const InteractionCoefficients& coeff, const Vec<Dim>& gravity, Rates<Dim>& out) {
+template <int Dim>
+using RatesFunction = void (*)(const std::vector<PairState<Dim>>&, const std::vector<Kind>&,
+                               const NeighbourList<Dim>&, const InteractionCoefficients&,
+                               const Vec<Dim>& gravity, Rates<Dim>&);
+
+template <int Dim, typename Kernel, bool Viscosity, bool Xsph>
+void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
+                  const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,
+                  const Vec<Dim>& gravity, Rates<Dim>& out) {
   const Kernel kernel(coeff.h);
   const ArtificialViscosity av(coeff.alpha, coeff.beta, coeff.h);
-  const long n = static_cast<long>(in.size);
+  const long n = static_cast<long>(state.size());
+  out.resize(state.size());
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    const Vec<Dim> xi = in.position[i];
-    const Vec<Dim> vi = in.velocity[i];
-    const bool iFluid = in.kind[i] == Kind::fluid;
+    const PairState<Dim>& pi = state[i];
     double drho = 0.0, maxMu = 0.0;
-    Vec<Dim> acc = Vec<Dim>::Zero();
-    Vec<Dim> xs = Vec<Dim>::Zero();
 
-    cells.forEachCandidate(i, [&](std::uint32_t j, const Vec<Dim>& shift) {
-      const Vec<Dim> xij = xi - (in.position[j] + shift);
-      const double r2 = xij.squaredNorm();
-      if (r2 >= kernel.support2 || j == i) return;
-      const bool jFluid = in.kind[j] == Kind::fluid;
-      if (!iFluid && !jFluid) return;  // boundary-boundary pairs do not interact
-      const double r = std::sqrt(r2);
-      const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
-      const Vec<Dim> vij = vi - in.velocity[j];
-      const double vDotX = vij.dot(xij);
-      const double mj = in.mass[j];
-      drho += mj * vDotX * F;
-      maxMu = std::max(maxMu, std::abs(av.mu(vDotX, r2)));
-      if (!iFluid) return;
-      double pressureTerm = in.pressureOverRho2[i] + in.pressureOverRho2[j];
-      if constexpr (Viscosity) {
-        if (vDotX < 0.0) {
-          pressureTerm += av.pi(vDotX, r2, 0.5 * (in.soundSpeed[i] + in.soundSpeed[j]),
-                                0.5 * (in.density[i] + in.density[j]));
-        }
+    if (kind[i] != Kind::fluid) {
+      // Boundary particle: continuity only (its list holds fluid neighbours only).
+      for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
+        const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
+        const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
+        const double r2 = xij.squaredNorm();
+        if (r2 >= kernel.support2) continue;
+        const double F = kernel.gradFactor(std::sqrt(r2));
+        const double vDotX = (pi.velocity - pj.velocity).dot(xij);
+        drho += pj.mass * vDotX * F;
+        maxMu = std::max(maxMu, std::abs(av.mu(vDotX, r2)));
       }
-      acc -= (mj * pressureTerm * F) * xij;
-      if constexpr (Xsph != XsphMode::off) {
-        if (Xsph == XsphMode::all || jFluid) {
-          const double rhoMean = 0.5 * (in.density[i] + in.density[j]);
-          xs -= (mj / rhoMean * kernel.W(r)) * vij;
-        }
-      }
-    });
-
-    out.densityRate[i] = drho;
-    out.maxMu[i] = maxMu;
-    if (iFluid) {
-      out.acceleration[i] = acc + gravity;
-      out.xsph[i] = coeff.xsphEpsilon * xs;
-    } else {
+      out.densityRate[i] = drho;
+      out.maxMu[i] = maxMu;
       out.acceleration[i].setZero();
       out.xsph[i].setZero();
+      continue;
     }
+
+    Vec<Dim> acc = Vec<Dim>::Zero();
+    Vec<Dim> xs = Vec<Dim>::Zero();
+    for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
+      const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
+      const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
+      const double r2 = xij.squaredNorm();
+      if (r2 >= kernel.support2) continue;
+      const double r = std::sqrt(r2);
+      const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
+      const Vec<Dim> vij = pi.velocity - pj.velocity;
+      const double vDotX = vij.dot(xij);
+      drho += pj.mass * vDotX * F;
+      maxMu = std::max(maxMu, std::abs(av.mu(vDotX, r2)));
+      double pressureTerm = pi.pressureOverRho2 + pj.pressureOverRho2;
+      if constexpr (Viscosity) {
+        if (vDotX < 0.0) {
+          pressureTerm += av.pi(vDotX, r2, 0.5 * (pi.soundSpeed + pj.soundSpeed),
+                                0.5 * (pi.density + pj.density));
+        }
+      }
+      acc -= (pj.mass * pressureTerm * F) * xij;
+      if constexpr (Xsph) {
+        const double rhoMean = 0.5 * (pi.density + pj.density);
+        xs -= (pj.xsphWeight * pj.mass / rhoMean * kernel.W(r)) * vij;
+      }
+    }
+    out.densityRate[i] = drho;
+    out.maxMu[i] = maxMu;
+    out.acceleration[i] = acc + gravity;
+    out.xsph[i] = coeff.xsphEpsilon * xs;
   }
 }
 
 // The instantiation for a set of models, chosen once per run.
 template <int Dim>
 RatesFunction<Dim> selectRates(const ModelSettings& s) {
+  // XSPH's choice of neighbours (fluid only, or all) is in PairState::xsphWeight.
   auto byXsph = [&]<typename Kernel, bool Viscosity>() -> RatesFunction<Dim> {
-    switch (s.xsph) {
-      case XsphMode::off: return &computeRates<Dim, Kernel, Viscosity, XsphMode::off>;
-      case XsphMode::fluid: return &computeRates<Dim, Kernel, Viscosity, XsphMode::fluid>;
-      case XsphMode::all: return &computeRates<Dim, Kernel, Viscosity, XsphMode::all>;
-    }
-    return nullptr;
+    return s.xsph == XsphMode::off ? &computeRates<Dim, Kernel, Viscosity, false>
+                                   : &computeRates<Dim, Kernel, Viscosity, true>;
   };
   auto byViscosity = [&]<typename Kernel>() -> RatesFunction<Dim> {
     return s.artificialViscosity ? byXsph.template operator()<Kernel, true>()

@@ -6,13 +6,14 @@
 #include "core/vector.h"
 #include "kernels/kernels.h"
 #include "models/modelSettings.h"
-#include "neighbours/cellList.h"
+#include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
 
 namespace sph {
 
+// list must be valid for p's positions (not stale).
 template <int Dim, typename Kernel>
-void shepardFilter(const ParticleSet<Dim>& p, const CellList<Dim>& cells, double h,
+void shepardFilter(const ParticleSet<Dim>& p, const NeighbourList<Dim>& list, double h,
                    std::vector<double>& filtered) {
   const Kernel kernel(h);
   const long n = static_cast<long>(p.size());
@@ -24,20 +25,22 @@ void shepardFilter(const ParticleSet<Dim>& p, const CellList<Dim>& cells, double
       filtered[i] = p.density[i];
       continue;
     }
-    double numerator = 0.0, denominator = 0.0;
-    cells.forEachCandidate(i, [&](std::uint32_t j, const Vec<Dim>& shift) {
-      const double r2 = (p.position[i] - (p.position[j] + shift)).squaredNorm();
-      if (r2 >= kernel.support2) return;
+    const double w0 = kernel.W(0.0);  // the self term
+    double numerator = p.mass[i] * w0, denominator = p.mass[i] / p.density[i] * w0;
+    for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
+      const std::uint32_t j = NeighbourList<Dim>::index(*e);
+      const double r2 = (p.position[i] - (p.position[j] + list.shift(*e))).squaredNorm();
+      if (r2 >= kernel.support2) continue;
       const double w = kernel.W(std::sqrt(r2));
       numerator += p.mass[j] * w;
       denominator += p.mass[j] / p.density[j] * w;
-    });
+    }
     filtered[i] = numerator / denominator;
   }
 }
 
 template <int Dim>
-using ShepardFunction = void (*)(const ParticleSet<Dim>&, const CellList<Dim>&, double,
+using ShepardFunction = void (*)(const ParticleSet<Dim>&, const NeighbourList<Dim>&, double,
                                  std::vector<double>&);
 
 template <int Dim>

@@ -14,8 +14,20 @@ struct Tait {
         c0(speedOfSound),
         B(speedOfSound * speedOfSound * referenceDensity / polytropicIndex) {}
 
-  double pressure(double rho) const { return B * (std::pow(rho / rho0, gamma) - 1.0); }
-  double soundSpeed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
+  // gamma = 7 (water) by multiplication: pow() was a tenth of the run time.
+  double pressure(double rho) const {
+    const double x = rho / rho0;
+    if (gamma == 7.0) {
+      const double x3 = x * x * x;
+      return B * (x3 * x3 * x - 1.0);
+    }
+    return B * (std::pow(x, gamma) - 1.0);
+  }
+  double soundSpeed(double rho) const {
+    const double x = rho / rho0;
+    if (gamma == 7.0) return c0 * (x * x * x);
+    return c0 * std::pow(x, 0.5 * (gamma - 1.0));
+  }
   // Inverse: the density that gives pressure p (hydrostatic initialisation).
   double density(double p) const { return rho0 * std::pow(1.0 + p / B, 1.0 / gamma); }
   // Elastic energy per unit mass, integral of P/rho^2 from rho0 to rho (closed form).

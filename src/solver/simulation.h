@@ -18,7 +18,7 @@
 #include "models/motion.h"
 #include "models/shepard.h"
 #include "models/tait.h"
-#include "neighbours/cellList.h"
+#include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
 
 namespace sph {
@@ -36,14 +36,16 @@ template <int Dim>
 class Simulation {
  public:
   using Integrator = PredictorCorrector<Dim>;
-  static constexpr int reorderInterval = 16;  // steps between memory reorders by cell
+  // Verlet skin of the neighbour list, as a fraction of the support: lists are rebuilt (and
+  // memory reordered by cell) when a particle has moved half of it, every 10 steps or so.
+  static constexpr double skinFraction = 0.2;
 
   Simulation(SimulationSetup<Dim> setup, ParticleSet<Dim> particles, double time, long stepIndex)
       : setup_(std::move(setup)),
         particles_(std::move(particles)),
         eos_(setup_.fluid.equationOfState()),
         h_(setup_.models.hdx * setup_.dx),
-        cells_(setup_.domain, 2.0 * h_),
+        neighbours_(setup_.domain, 2.0 * h_, skinFraction * 2.0 * h_),
         rates_(selectRates<Dim>(setup_.models)),
         shepard_(selectShepard<Dim>(setup_.models)),
         time_(time),
@@ -63,9 +65,9 @@ class Simulation {
 
   // First half of a step: the rates at the current state; returns the stable time step.
   TimeStepLimits evaluate() {
-    if (stepIndex_ % reorderInterval == 0) reorderByCell();
+    if (neighbours_.stale(particles_.position)) reorderAndRebuild();
     evaluateAt(particles_.position, particles_.velocity, particles_.density, ratesNow_);
-    return timeStepLimits(ratesNow_, soundSpeed_.data(), particles_.kind.data(), particles_.size(), h_);
+    return timeStepLimits(ratesNow_, state_, particles_.kind.data(), h_);
   }
 
   // Second half: advances by dt with the rates of evaluate(). The state before the step is kept
@@ -84,8 +86,8 @@ class Simulation {
     time_ += dt;
     ++stepIndex_;
     if (setup_.models.shepard && stepIndex_ % setup_.models.shepardInterval == 0) {
-      cells_.build(particles_.position, particles_.id);
-      shepard_(particles_, cells_, h_, filtered_);
+      if (neighbours_.stale(particles_.position)) reorderAndRebuild();
+      shepard_(particles_, neighbours_, h_, filtered_);
       particles_.density.swap(filtered_);
     }
   }
@@ -159,44 +161,37 @@ class Simulation {
     long stepIndex = 0;
   };
 
-  void reorderByCell() {
-    cells_.build(particles_.position, particles_.id);
-    particles_.reorder(cells_.sortedParticles());
+  // Memory in cell order (neighbours close in memory), then fresh lists. Results do not
+  // depend on when this happens: sums run in neighbour-id order.
+  void reorderAndRebuild() {
+    CellList<Dim>& cells = orderCells_;
+    cells.build(particles_.position, particles_.id);
+    particles_.reorder(cells.sortedParticles());
+    neighbours_.build(particles_.position, particles_.id, particles_.kind);
   }
 
   void evaluateAt(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
                   const std::vector<double>& rho, Rates<Dim>& rates) {
-    const std::size_t n = particles_.size();
-    cells_.build(x, particles_.id);
-    pressureOverRho2_.resize(n);
-    soundSpeed_.resize(n);
-    const long count = static_cast<long>(n);
-#pragma omp parallel for schedule(static)
-    for (long ii = 0; ii < count; ++ii) {
-      const std::size_t i = static_cast<std::size_t>(ii);
-      pressureOverRho2_[i] = eos_.pressure(rho[i]) / (rho[i] * rho[i]);
-      soundSpeed_[i] = eos_.soundSpeed(rho[i]);
-    }
-    const InteractionInput<Dim> input{x.data(),          v.data(),
-                                      rho.data(),        particles_.mass.data(),
-                                      particles_.kind.data(), pressureOverRho2_.data(),
-                                      soundSpeed_.data(), n};
-    rates.resize(n);
-    rates_(input, cells_, coefficients_, gravity_, rates);
+    // The predicted half-step positions may have moved past the skin: rebuild (no reorder).
+    if (neighbours_.stale(x)) neighbours_.build(x, particles_.id, particles_.kind);
+    packState(x, v, rho, particles_, eos_, setup_.models.xsph, state_);
+    rates_(state_, particles_.kind, neighbours_, coefficients_, gravity_, rates);
   }
 
   SimulationSetup<Dim> setup_;
   ParticleSet<Dim> particles_;
   Tait eos_;
   double h_;
-  CellList<Dim> cells_;
+  NeighbourList<Dim> neighbours_;
+  CellList<Dim> orderCells_{setup_.domain, 2.0 * h_};
   RatesFunction<Dim> rates_;
   ShepardFunction<Dim> shepard_;
   Integrator integrator_;
   InteractionCoefficients coefficients_{};
   Vec<Dim> gravity_ = Vec<Dim>::Zero();
   Rates<Dim> ratesNow_;
-  std::vector<double> pressureOverRho2_, soundSpeed_, filtered_;
+  std::vector<PairState<Dim>> state_;
+  std::vector<double> filtered_;
   SavedState previous_;
   double time_;
   long stepIndex_;

@@ -2,6 +2,7 @@
 // Smoothing kernels with support 2h. Each provides W(r) and gradFactor(r) = (dW/dr)/r, so that
 // grad_i W_ij = x_ij * gradFactor(r_ij): no division by r in the pair loop and no special
 // case at r = 0.
+#include <algorithm>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -11,10 +12,11 @@ namespace sph {
 template <int Dim>
 struct CubicSpline {
   static constexpr const char* name = "cubicSpline";
-  double h, support, support2, norm, gradNorm;
+  double h, invH, support, support2, norm, gradNorm;
 
   explicit CubicSpline(double smoothingLength)
       : h(smoothingLength),
+        invH(1.0 / h),
         support(2.0 * h),
         support2(support * support),
         // Monaghan & Lattanzio: 10/(7 pi h^2) in 2D, 1/(pi h^3) in 3D.
@@ -22,34 +24,31 @@ struct CubicSpline {
                       : 1.0 / (std::numbers::pi * h * h * h)),
         gradNorm(norm / (h * h)) {}
 
+  // Written without branches on q (the selects compile to blends): in the pair loop the
+  // branches were unpredictable. Beyond the support both vanish.
   double W(double r) const {
-    const double q = r / h;
-    if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return norm * 0.25 * t * t * t;
-    }
-    return 0.0;
+    const double q = r * invH;  // a multiply: division is slow in the pair loop
+    const double t = std::max(2.0 - q, 0.0), s = std::max(1.0 - q, 0.0);
+    return norm * (0.25 * t * t * t - s * s * s);
   }
 
   double gradFactor(double r) const {
-    const double q = r / h;
-    if (q < 1.0) return gradNorm * (-3.0 + 2.25 * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -gradNorm * 0.75 * t * t / q;
-    }
-    return 0.0;
+    const double q = r * invH;
+    const double t = std::max(2.0 - q, 0.0);
+    const double inner = gradNorm * (-3.0 + 2.25 * q);
+    const double outer = -gradNorm * 0.75 * t * t / q;
+    return q < 1.0 ? inner : outer;
   }
 };
 
 template <int Dim>
 struct WendlandC2 {
   static constexpr const char* name = "wendlandC2";
-  double h, support, support2, norm, gradNorm;
+  double h, invH, support, support2, norm, gradNorm;
 
   explicit WendlandC2(double smoothingLength)
       : h(smoothingLength),
+        invH(1.0 / h),
         support(2.0 * h),
         support2(support * support),
         // 7/(4 pi h^2) in 2D, 21/(16 pi h^3) in 3D (Wendland 1995, support 2h).
@@ -58,17 +57,15 @@ struct WendlandC2 {
         gradNorm(norm / (h * h)) {}
 
   double W(double r) const {
-    const double q = r / h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double q = r * invH;  // a multiply: division is slow in the pair loop
+    const double t = std::max(1.0 - 0.5 * q, 0.0);  // vanishes beyond the support
     const double t2 = t * t;
     return norm * t2 * t2 * (2.0 * q + 1.0);
   }
 
   double gradFactor(double r) const {
-    const double q = r / h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double q = r * invH;
+    const double t = std::max(1.0 - 0.5 * q, 0.0);
     return -5.0 * gradNorm * t * t * t;
   }
 };

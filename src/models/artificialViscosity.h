@@ -14,8 +14,12 @@ struct ArtificialViscosity {
 
   // Pi_ij for an approaching pair; callers only call it when vDotX < 0.
   double pi(double vDotX, double r2, double cMean, double rhoMean) const {
+    return piInverseDensity(vDotX, r2, cMean, 1.0 / rhoMean);
+  }
+  // The same with 1/rhobar, which the pair loop has already.
+  double piInverseDensity(double vDotX, double r2, double cMean, double inverseRhoMean) const {
     const double m = mu(vDotX, r2);
-    return (-alpha * cMean * m + beta * m * m) / rhoMean;
+    return (-alpha * cMean * m + beta * m * m) * inverseRhoMean;
   }
 };
 

@@ -98,11 +98,11 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
         const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
         const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
         const double r2 = xij.squaredNorm();
-        if (r2 >= kernel.support2) continue;
-        const double F = kernel.gradFactor(std::sqrt(r2));
+        const double F = kernel.gradFactor(std::sqrt(r2));  // 0 beyond the support
         const double vDotX = (pi.velocity - pj.velocity).dot(xij);
         drho += pj.mass * vDotX * F;
-        maxMu = std::max(maxMu, std::abs(av.mu(vDotX, r2)));
+        // Only pairs within the support limit the step (the list also holds the skin).
+        maxMu = std::max(maxMu, r2 < kernel.support2 ? std::abs(av.mu(vDotX, r2)) : 0.0);
       }
       out.densityRate[i] = drho;
       out.maxMu[i] = maxMu;
@@ -117,24 +117,25 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
       const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
       const double r2 = xij.squaredNorm();
-      if (r2 >= kernel.support2) continue;
+      if (r2 >= kernel.support2) continue;  // in the list's skin only
       const double r = std::sqrt(r2);
       const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
       const Vec<Dim> vij = pi.velocity - pj.velocity;
       const double vDotX = vij.dot(xij);
       drho += pj.mass * vDotX * F;
-      maxMu = std::max(maxMu, std::abs(av.mu(vDotX, r2)));
+      const double mu = av.mu(vDotX, r2);
+      maxMu = std::max(maxMu, std::abs(mu));
+      const double invRhoMean = 2.0 / (pi.density + pj.density);
       double pressureTerm = pi.pressureOverRho2 + pj.pressureOverRho2;
       if constexpr (Viscosity) {
-        if (vDotX < 0.0) {
-          pressureTerm += av.pi(vDotX, r2, 0.5 * (pi.soundSpeed + pj.soundSpeed),
-                                0.5 * (pi.density + pj.density));
-        }
+        // Monaghan's term acts on approaching pairs only; a select, not a branch.
+        const double viscous = (-av.alpha * 0.5 * (pi.soundSpeed + pj.soundSpeed) * mu +
+                                av.beta * mu * mu) * invRhoMean;
+        pressureTerm += vDotX < 0.0 ? viscous : 0.0;
       }
       acc -= (pj.mass * pressureTerm * F) * xij;
       if constexpr (Xsph) {
-        const double rhoMean = 0.5 * (pi.density + pj.density);
-        xs -= (pj.xsphWeight * pj.mass / rhoMean * kernel.W(r)) * vij;
+        xs -= (pj.xsphWeight * pj.mass * invRhoMean * kernel.W(r)) * vij;
       }
     }
     out.densityRate[i] = drho;

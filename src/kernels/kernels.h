@@ -28,16 +28,22 @@ struct CubicSpline {
   // branches were unpredictable. Beyond the support both vanish.
   double W(double r) const {
     const double q = r * invH;  // a multiply: division is slow in the pair loop
-    const double t = std::max(2.0 - q, 0.0), s = std::max(1.0 - q, 0.0);
+    const double t = support2Edge(r, 2.0 - q), s = std::max(1.0 - q, 0.0);
     return norm * (0.25 * t * t * t - s * s * s);
   }
 
   double gradFactor(double r) const {
     const double q = r * invH;
-    const double t = std::max(2.0 - q, 0.0);
+    const double t = support2Edge(r, 2.0 - q);
     const double inner = gradNorm * (-3.0 + 2.25 * q);
     const double outer = -gradNorm * 0.75 * t * t / q;
     return q < 1.0 ? inner : outer;
+  }
+
+ private:
+  // max(2 - q, 0), and exactly 0 from r = 2h on (r/h rounds; r * (1/h) may fall short of 2).
+  double support2Edge(double r, double twoMinusQ) const {
+    return r < support ? std::max(twoMinusQ, 0.0) : 0.0;
   }
 };
 
@@ -58,14 +64,14 @@ struct WendlandC2 {
 
   double W(double r) const {
     const double q = r * invH;  // a multiply: division is slow in the pair loop
-    const double t = std::max(1.0 - 0.5 * q, 0.0);  // vanishes beyond the support
+    const double t = r < support ? std::max(1.0 - 0.5 * q, 0.0) : 0.0;  // 0 from r = 2h on
     const double t2 = t * t;
     return norm * t2 * t2 * (2.0 * q + 1.0);
   }
 
   double gradFactor(double r) const {
     const double q = r * invH;
-    const double t = std::max(1.0 - 0.5 * q, 0.0);
+    const double t = r < support ? std::max(1.0 - 0.5 * q, 0.0) : 0.0;
     return -5.0 * gradNorm * t * t * t;
   }
 };

@@ -2,4 +2,6 @@
 // sph::preProcessMain).
 #include "geometry/preProcessRun.h"
 
-int main(int argc, char** argv) { return sph::preProcessMain(argc, argv); }
+int main(int argc, char** argv) {
+  return sph::preProcessMain(argc, argv);
+}

@@ -18,7 +18,7 @@ Arguments::Arguments(int argc, char** argv, std::string application, std::string
 
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
-    const std::string name = arg.rfind("--", 0) == 0 ? arg.substr(2)
+    const std::string name = arg.rfind("--", 0) == 0  ? arg.substr(2)
                              : arg.rfind('-', 0) == 0 ? arg.substr(1)
                                                       : "";
     auto spec = std::find_if(specs_.begin(), specs_.end(),

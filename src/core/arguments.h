@@ -9,8 +9,8 @@
 namespace sph {
 
 struct OptionSpec {
-  std::string name;         // without the dash, e.g. "case"
-  std::string argument;     // "" for a flag, else the placeholder shown in -help, e.g. "DIR"
+  std::string name;      // without the dash, e.g. "case"
+  std::string argument;  // "" for a flag, else the placeholder shown in -help, e.g. "DIR"
   std::string description;
 };
 

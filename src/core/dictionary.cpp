@@ -48,10 +48,14 @@ std::string shown(const YAML::Node& node) {
   }
   std::string oneLine;
   for (const char c : text) {
-    if (c == '\n') oneLine += "\\n";
-    else if (c == '\r') oneLine += "\\r";
-    else if (c == '\t') oneLine += "\\t";
-    else oneLine += c;
+    if (c == '\n')
+      oneLine += "\\n";
+    else if (c == '\r')
+      oneLine += "\\r";
+    else if (c == '\t')
+      oneLine += "\\t";
+    else
+      oneLine += c;
   }
   if (oneLine.size() > maxShownLength) oneLine = oneLine.substr(0, maxShownLength - 3) + "...";
   return fmt::format("'{}'", oneLine);
@@ -111,7 +115,8 @@ std::string boundsCondition(const Bounds& b) {
   const bool hasMin = std::isfinite(b.min);
   const bool hasMax = std::isfinite(b.max);
   if (hasMin && hasMax) {
-    return fmt::format(" in {}{}, {}{}", b.minOpen ? '(' : '[', b.min, b.max, b.maxOpen ? ')' : ']');
+    return fmt::format(" in {}{}, {}{}", b.minOpen ? '(' : '[', b.min, b.max,
+                       b.maxOpen ? ')' : ']');
   }
   if (hasMin) return fmt::format(" {} {}", b.minOpen ? ">" : ">=", b.min);
   if (hasMax) return fmt::format(" {} {}", b.maxOpen ? "<" : "<=", b.max);
@@ -148,7 +153,8 @@ std::string checkWord(const YAML::Node& node, const std::vector<std::string>& al
       std::find(allowed.begin(), allowed.end(), node.Scalar()) != allowed.end()) {
     return "";
   }
-  std::string message = fmt::format("expected one of {}, got {}", fmt::join(allowed, ", "), shown(node));
+  std::string message =
+      fmt::format("expected one of {}, got {}", fmt::join(allowed, ", "), shown(node));
   if (node.IsScalar()) {
     const std::string match = closestMatch(node.Scalar(), allowed);
     if (!match.empty()) message += fmt::format("; did you mean '{}'?", match);
@@ -181,7 +187,8 @@ void checkKeys(const YAML::Node& node, const std::string& fileName, const std::s
       const std::string& key = entry.first.Scalar();
       const auto [it, inserted] = seen.emplace(key, keyLine);
       if (!inserted) {
-        failHere(keyLine, fmt::format("duplicate key '{}' (first given at line {})", key, it->second));
+        failHere(keyLine,
+                 fmt::format("duplicate key '{}' (first given at line {})", key, it->second));
       }
       checkKeys(entry.second, fileName, scope.empty() ? key : scope + "." + key, depth + 1);
     }
@@ -196,7 +203,8 @@ void checkKeys(const YAML::Node& node, const std::string& fileName, const std::s
 // Levenshtein distance, ignoring case (a wrongly capitalised key is still a near miss).
 std::size_t editDistance(const std::string& a, const std::string& b) {
   const auto same = [](char x, char y) {
-    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+    return std::tolower(static_cast<unsigned char>(x)) ==
+           std::tolower(static_cast<unsigned char>(y));
   };
   std::vector<std::size_t> previous(b.size() + 1);
   std::vector<std::size_t> current(b.size() + 1);
@@ -221,7 +229,9 @@ bool Bounds::contains(double v) const {
   return true;
 }
 
-std::string Bounds::describe() const { return "a number" + boundsCondition(*this); }
+std::string Bounds::describe() const {
+  return "a number" + boundsCondition(*this);
+}
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
   const std::string* best = nullptr;
@@ -240,8 +250,7 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
   return bestDistance <= limit && bestDistance < longer ? *best : "";
 }
 
-Dictionary::Dictionary(YAML::Node node, std::shared_ptr<Shared> shared, std::string scope,
-                       int line)
+Dictionary::Dictionary(YAML::Node node, std::shared_ptr<Shared> shared, std::string scope, int line)
     : node_(std::move(node)), shared_(std::move(shared)), scope_(std::move(scope)), line_(line) {}
 
 Dictionary Dictionary::read(const std::filesystem::path& file) {
@@ -275,14 +284,16 @@ Dictionary Dictionary::parse(const std::string& text, const std::string& fileNam
                                  e.mark.column + 1, e.msg));
   }
   if (documents.size() > 1) {
-    throw InputError(fmt::format("{}:{}: expected a single YAML document, found {} (separated by '---')",
-                                 fileName, lineOf(documents[1], 1), documents.size()));
+    throw InputError(
+        fmt::format("{}:{}: expected a single YAML document, found {} (separated by '---')",
+                    fileName, lineOf(documents[1], 1), documents.size()));
   }
   YAML::Node root = documents.empty() ? YAML::Node(YAML::NodeType::Map) : documents[0];
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
-    throw InputError(fmt::format("{}:{}: expected a dictionary ('key: value' lines) at the top level, got {}",
-                                 fileName, lineOf(root, 1), shown(root)));
+    throw InputError(
+        fmt::format("{}:{}: expected a dictionary ('key: value' lines) at the top level, got {}",
+                    fileName, lineOf(root, 1), shown(root)));
   }
   checkKeys(root, fileName, "", 0);
 
@@ -321,14 +332,17 @@ void Dictionary::record(const std::string& key, const std::string& value, bool i
 }
 
 void Dictionary::failAt(int line, const std::string& what, const std::string& message) const {
-  std::string text = what.empty() ? fmt::format("{}:{}: {}", shared_->fileName, line, message)
-                                  : fmt::format("{}:{}: {}: {}", shared_->fileName, line, what, message);
+  std::string text = what.empty()
+                         ? fmt::format("{}:{}: {}", shared_->fileName, line, message)
+                         : fmt::format("{}:{}: {}: {}", shared_->fileName, line, what, message);
   // Callers of fail() may pass any text; an error must still be a single line.
   std::replace(text.begin(), text.end(), '\n', ' ');
   throw InputError(text);
 }
 
-bool Dictionary::found(const std::string& key) const { return lookup(key).has_value(); }
+bool Dictionary::found(const std::string& key) const {
+  return lookup(key).has_value();
+}
 
 std::vector<std::string> Dictionary::keys() const {
   std::vector<std::string> result;
@@ -374,7 +388,8 @@ long Dictionary::integer(const std::string& key, long min, long max) const {
   long value = 0;
   const std::string problem = parseInteger(entry.value.Scalar(), value);
   if (problem == "not an integer") failAt(entry.line, qualified(key), expected);
-  if (!problem.empty()) failAt(entry.line, qualified(key), fmt::format("{} ({})", expected, problem));
+  if (!problem.empty())
+    failAt(entry.line, qualified(key), fmt::format("{} ({})", expected, problem));
   if (value < min || value > max) failAt(entry.line, qualified(key), expected);
   record(key, fmt::format("{}", value), false);
   return value;
@@ -404,7 +419,8 @@ bool Dictionary::boolean(const std::string& key, bool def) const {
   return def;
 }
 
-std::string Dictionary::word(const std::string& key, const std::vector<std::string>& allowed) const {
+std::string Dictionary::word(const std::string& key,
+                             const std::vector<std::string>& allowed) const {
   const Entry entry = require(key);
   const std::string error = checkWord(entry.value, allowed);
   if (!error.empty()) failAt(entry.line, qualified(key), error);
@@ -431,7 +447,8 @@ std::vector<std::string> Dictionary::wordList(const std::string& key,
   for (const auto& element : entry.value) {
     const std::string error = checkWord(element, allowed);
     if (!error.empty()) {
-      failAt(lineOf(element, entry.line), fmt::format("{}[{}]", qualified(key), words.size()), error);
+      failAt(lineOf(element, entry.line), fmt::format("{}[{}]", qualified(key), words.size()),
+             error);
     }
     words.push_back(element.Scalar());
   }
@@ -458,7 +475,8 @@ std::vector<double> Dictionary::scalarList(const std::string& key,
     double value = 0.0;
     const std::string error = checkNumber(element, bounds, value);
     if (!error.empty()) {
-      failAt(lineOf(element, entry.line), fmt::format("{}[{}]", qualified(key), values.size()), error);
+      failAt(lineOf(element, entry.line), fmt::format("{}[{}]", qualified(key), values.size()),
+             error);
     }
     values.push_back(value);
   }
@@ -482,7 +500,8 @@ Dictionary Dictionary::subDict(const std::string& key) const {
   }
   if (!entry.value.IsMap()) {
     failAt(entry.line, qualified(key),
-           fmt::format("expected a dictionary (indented 'key: value' lines), got {}", shown(entry.value)));
+           fmt::format("expected a dictionary (indented 'key: value' lines), got {}",
+                       shown(entry.value)));
   }
   return Dictionary(entry.value, shared_, qualified(key), entry.line);
 }
@@ -502,6 +521,8 @@ void Dictionary::fail(const std::string& key, const std::string& message) const 
   failAt(entry ? entry->line : line_, qualified(key), message);
 }
 
-std::vector<std::string> Dictionary::settings() const { return shared_->settings; }
+std::vector<std::string> Dictionary::settings() const {
+  return shared_->settings;
+}
 
 }  // namespace sph

@@ -25,7 +25,9 @@ struct Bounds {
 
   static Bounds any() { return {}; }
   static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Bounds nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Bounds nonNegative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }
   static Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Bounds leftOpen(double lo, double hi) { return {lo, hi, true, false}; }
   bool contains(double v) const;

@@ -29,7 +29,8 @@ Vec<Dim> readVector(const Dictionary& dict, const std::string& key) {
 template <int Dim>
 Vec<Dim> readVector(const Dictionary& dict, const std::string& key, const Vec<Dim>& def) {
   const auto d = toXyz<Dim>(def);
-  return vectorFromList<Dim>(dict, key, dict.scalarList(key, std::vector<double>{d[0], d[1], d[2]}, {3}));
+  return vectorFromList<Dim>(dict, key,
+                             dict.scalarList(key, std::vector<double>{d[0], d[1], d[2]}, {3}));
 }
 
 }  // namespace sph

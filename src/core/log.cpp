@@ -1,8 +1,8 @@
 #include "core/log.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <ctime>
-#include <unistd.h>
 
 namespace sph::log {
 
@@ -17,7 +17,8 @@ void banner(const std::string& application, const std::string& commandLine,
       "/*---------------------------------------------------------------------------*\\\n"
       "  sphFoam {:<10}  weakly-compressible SPH for free-surface flows\n"
       "\\*---------------------------------------------------------------------------*/\n"
-      "Application : {}\nExec        : {}\nDate        : {}\nHost        : {}\nCase        : {}\n\n",
+      "Application : {}\nExec        : {}\nDate        : {}\nHost        : {}\nCase        : "
+      "{}\n\n",
       SPH_VERSION, application, commandLine, date, host, caseDir);
 }
 

@@ -12,7 +12,9 @@ namespace sph::geometry {
 
 namespace {
 
-const char* axisName(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+const char* axisName(int a) {
+  return a == 0 ? "x" : a == 1 ? "y" : "z";
+}
 
 std::vector<int> activeAxes(int dimension) {
   return dimension == 2 ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2};
@@ -36,28 +38,12 @@ class PointHash {
   explicit PointHash(double cell) : cell_(cell) {}
   void insert(const Point& p, std::size_t index) { cells_[key(p)].push_back({p, index}); }
 
-  // Index of the nearest stored point within radius, or npos.
-  std::size_t nearest(const Point& p, double radius) const {
-    std::size_t best = npos;
-    double bestD2 = radius * radius;
-    const auto c = coords(p);
-    const long reach = static_cast<long>(std::ceil(radius / cell_));
-    for (long i = -reach; i <= reach; ++i)
-      for (long j = -reach; j <= reach; ++j)
-        for (long k = -reach; k <= reach; ++k) {
-          auto it = cells_.find(pack(c[0] + i, c[1] + j, c[2] + k));
-          if (it == cells_.end()) continue;
-          for (const auto& [q, index] : it->second) {
-            const double d2 = (q - p).squaredNorm();
-            if (d2 < bestD2 || (d2 == bestD2 && best != npos && index < best)) {
-              bestD2 = d2;
-              best = index;
-            }
-          }
-        }
-    return best;
+  // Whether a stored point lies within radius of p.
+  bool anyWithin(const Point& p, double radius) const {
+    bool found = false;
+    forEachWithin(p, radius, [&](std::size_t, double) { found = true; });
+    return found;
   }
-  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
   // Calls f(index, squared distance) for every stored point within radius of p.
   template <typename F>
@@ -78,12 +64,14 @@ class PointHash {
 
  private:
   std::array<long, 3> coords(const Point& p) const {
-    return {static_cast<long>(std::floor(p[0] / cell_)), static_cast<long>(std::floor(p[1] / cell_)),
+    return {static_cast<long>(std::floor(p[0] / cell_)),
+            static_cast<long>(std::floor(p[1] / cell_)),
             static_cast<long>(std::floor(p[2] / cell_))};
   }
   static std::uint64_t pack(long i, long j, long k) {
     return (static_cast<std::uint64_t>(i + (1 << 20)) << 42) |
-           (static_cast<std::uint64_t>(j + (1 << 20)) << 21) | static_cast<std::uint64_t>(k + (1 << 20));
+           (static_cast<std::uint64_t>(j + (1 << 20)) << 21) |
+           static_cast<std::uint64_t>(k + (1 << 20));
   }
   std::uint64_t key(const Point& p) const {
     const auto c = coords(p);
@@ -106,7 +94,8 @@ std::vector<Point> platePoints(const Plate& plate, int layer, int dimension, dou
     if (layer == 0) {
       ranges.push_back({0, n});
     } else {
-      ranges.push_back(plate.extendEnds ? std::pair<long, long>{-1, n} : std::pair<long, long>{0, n - 1});
+      ranges.push_back(plate.extendEnds ? std::pair<long, long>{-1, n}
+                                        : std::pair<long, long>{0, n - 1});
     }
   }
   const double offset = layer == 0 ? 0.0 : 0.5 * dx;
@@ -204,7 +193,7 @@ io::ParticleFileData generateParticles(const Geometry& g, const Tait& eos, doubl
     for (const Plate& plate : body.plates) {
       for (int layer = 0; layer < body.layers; ++layer) {
         for (const Point& p : platePoints(plate, layer, g.dimension, dx)) {
-          if (boundary.nearest(p, 0.25 * dx) != PointHash::npos) {
+          if (boundary.anyWithin(p, 0.25 * dx)) {
             ++report.duplicateBoundary;
             continue;
           }
@@ -241,13 +230,14 @@ io::ParticleFileData generateParticles(const Geometry& g, const Tait& eos, doubl
     for (long k = range[2].first; k <= range[2].last; ++k) {
       for (long j = range[1].first; j <= range[1].last; ++j) {
         for (long i = range[0].first; i <= range[0].last; ++i) {
-          const Point p(static_cast<double>(i) * dx, g.dimension == 2 ? 0.0 : static_cast<double>(j) * dx,
+          const Point p(static_cast<double>(i) * dx,
+                        g.dimension == 2 ? 0.0 : static_cast<double>(j) * dx,
                         static_cast<double>(k) * dx);
-          if (boundary.nearest(p, 0.75 * dx) != PointHash::npos) {
+          if (boundary.anyWithin(p, 0.75 * dx)) {
             ++report.droppedNearBoundary;
             continue;
           }
-          if (fluid.nearest(p, 0.25 * dx) != PointHash::npos) continue;  // two blocks overlap
+          if (fluid.anyWithin(p, 0.25 * dx)) continue;  // two blocks overlap
           const double depth = br.surface - p[2];
           const double rho = eos.rho0 * std::pow(1.0 + rhoGOverB * depth, 1.0 / eos.gamma);
           fluid.insert(p, out.size());
@@ -265,7 +255,8 @@ io::ParticleFileData generateParticles(const Geometry& g, const Tait& eos, doubl
   // fluid particle's block surface; between equally near blocks (under a gate, say) the
   // shallower one, so that no boundary particle starts pushing on the water it borders.
   std::unordered_map<std::size_t, double> surfaceByIndex;
-  for (std::size_t k = 0; k < fluidIndex.size(); ++k) surfaceByIndex[fluidIndex[k]] = surfaceOfFluid[k];
+  for (std::size_t k = 0; k < fluidIndex.size(); ++k)
+    surfaceByIndex[fluidIndex[k]] = surfaceOfFluid[k];
   const double rhoGOverB = eos.rho0 * gravity / eos.B;
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (out.kind[i] == 0) continue;

@@ -8,12 +8,16 @@ namespace sph::geometry {
 
 namespace {
 
-const char* axisName(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+const char* axisName(int a) {
+  return a == 0 ? "x" : a == 1 ? "y" : "z";
+}
 
 Point readPoint(const Dictionary& d, const std::string& key, int dimension) {
   const auto v = d.scalarList(key, {3});
   if (dimension == 2 && v[1] != 0.0) {
-    d.fail(key, fmt::format("a 2D case lives in the x-z plane, so the y component must be 0, got {}", v[1]));
+    d.fail(key,
+           fmt::format("a 2D case lives in the x-z plane, so the y component must be 0, got {}",
+                       v[1]));
   }
   return {v[0], v[1], v[2]};
 }
@@ -24,7 +28,8 @@ void readBox(const Dictionary& d, int dimension, Point& min, Point& max) {
   for (int a = 0; a < 3; ++a) {
     if (dimension == 2 && a == 1) continue;
     if (!(max[a] > min[a])) {
-      d.fail("max", fmt::format("must exceed min along {} ({} <= {})", axisName(a), max[a], min[a]));
+      d.fail("max",
+             fmt::format("must exceed min along {} ({} <= {})", axisName(a), max[a], min[a]));
     }
   }
 }
@@ -74,13 +79,15 @@ Plate plate(const Dictionary& d, const std::string& name, int dimension) {
   p.outward = outward[0] == '+' ? +1 : -1;
   p.normalAxis = outward[1] == 'x' ? 0 : outward[1] == 'y' ? 1 : 2;
   if (p.min[p.normalAxis] != p.max[p.normalAxis]) {
-    d.fail("max", fmt::format("a plate with outward {} must have min and max equal in {} ({} != {})",
-                              outward, axisName(p.normalAxis), p.min[p.normalAxis], p.max[p.normalAxis]));
+    d.fail("max",
+           fmt::format("a plate with outward {} must have min and max equal in {} ({} != {})",
+                       outward, axisName(p.normalAxis), p.min[p.normalAxis], p.max[p.normalAxis]));
   }
   for (int a = 0; a < 3; ++a) {
     if (a == p.normalAxis || (dimension == 2 && a == 1)) continue;
     if (!(p.max[a] > p.min[a])) {
-      d.fail("max", fmt::format("must exceed min along {} ({} <= {})", axisName(a), p.max[a], p.min[a]));
+      d.fail("max",
+             fmt::format("must exceed min along {} ({} <= {})", axisName(a), p.max[a], p.min[a]));
     }
   }
   p.extendEnds = false;
@@ -144,7 +151,8 @@ Geometry readPreProcessDict(const Dictionary& dict) {
   for (std::size_t i = 0; i < g.bodies.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (g.bodies[i].name == g.bodies[j].name) {
-        dict.fail("", fmt::format("body name '{}' is used twice: names must be unique", g.bodies[i].name));
+        dict.fail("", fmt::format("body name '{}' is used twice: names must be unique",
+                                  g.bodies[i].name));
       }
     }
   }

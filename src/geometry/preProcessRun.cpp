@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "core/arguments.h"
+#include "core/application.h"
 #include "core/dictionary.h"
 #include "core/errors.h"
 #include "core/log.h"
@@ -39,91 +39,87 @@ void writeInitialState(const fs::path& caseDir, const io::ParticleFileData& data
   io::writePvd(caseDir);
 }
 
+int preProcess(const fs::path& caseDir) {
+  const Dictionary dict = Dictionary::read(caseDir / "system" / "preProcessDict");
+  const geometry::Geometry geometry = geometry::readPreProcessDict(dict);
+  geometry::checkBlocksAgainstWalls(geometry, dict.fileName());
+  const double H = geometry::referenceDepth(geometry);
+  const std::string noFluid = fmt::format(
+      "{}: fluidBlocks: no fluid particle was made (blocks thinner than one spacing dx or "
+      "covered by walls)",
+      dict.fileName());
+  if (!(H > 0.0)) throw InputError(noFluid);
+  const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
+  const FluidProperties fluid = readFluidProperties(fluidDict, H, geometry.dimension);
+  // The hydrostatic start measures depth along z, with the vertical part of gravity.
+  if (!(fluid.g[2] < 0.0)) {
+    throw InputError(
+        fmt::format("{}: g: the hydrostatic start needs gravity pointing down "
+                    "(negative z component), got [{}, {}, {}]",
+                    fluidDict.fileName(), fluid.g[0], fluid.g[1], fluid.g[2]));
+  }
+  if (fluid.g[0] != 0.0 || fluid.g[1] != 0.0) {
+    log::warning("g has horizontal components: the hydrostatic start uses only g_z = {}",
+                 fluid.g[2]);
+  }
+  log::settings(dict.fileName(), dict.settings());
+  log::settings(fluidDict.fileName(), fluidDict.settings());
+  log::info("Speed of sound c0 = {:.6g} m/s ({}), B = {:.6g} Pa\n", fluid.c0, fluid.c0Origin,
+            fluid.equationOfState().B);
+
+  geometry::GenerationReport report;
+  io::ParticleFileData data =
+      geometry::generateParticles(geometry, fluid.equationOfState(), -fluid.g[2], report);
+  if (std::count(data.kind.begin(), data.kind.end(), std::uint8_t{0}) == 0) {
+    throw InputError(noFluid);
+  }
+
+  for (const auto& block : report.blocks) {
+    for (const auto& note : block.adjustments) log::info("Fluid block '{}': {}", block.name, note);
+    log::info("Fluid block '{}': {} particles, hydrostatic from surface z = {:.6g} m", block.name,
+              block.particles, block.surface);
+  }
+  log::info(
+      "Dropped {} fluid lattice points closer than 0.75 dx to a boundary particle, "
+      "{} boundary points shared by two plates",
+      report.droppedNearBoundary, report.duplicateBoundary);
+  log::info("\nBodies:");
+  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
+    log::info("    body {:<3} {:<16} {:<16} {} particles", b, geometry.bodies[b].name,
+              kindName(geometry.bodies[b].kind), report.particlesPerBody[b]);
+  }
+  std::array<std::size_t, 3> perKind{};
+  for (auto k : data.kind) ++perKind[k];
+  log::info("Particles: {} total: {} fluid, {} fixed boundary, {} moving boundary", data.size(),
+            perKind[0], perKind[1], perKind[2]);
+  log::info("Mass per particle {:.6g} kg, h/dx set in system/sphSchemes\n",
+            data.mass.empty() ? 0.0 : data.mass.front());
+
+  const auto existing = io::listTimeDirectories(caseDir);
+  for (const auto& t : existing) {
+    if (t.value > 0.0) {
+      log::warning(
+          "the case already has time directories after 0 (e.g. {}): they belong to the "
+          "old particles; run Allclean (or remove them) before sphFoam",
+          t.name);
+      break;
+    }
+  }
+  writeInitialState(caseDir, data);
+  log::info("Wrote {}", (caseDir / "0" / "particles.vtp").string());
+  log::info("End");
+  return exitCode::ok;
+}
+
 }  // namespace
 
 int preProcessMain(int argc, char** argv) {
-  try {
-    io::captureVtkErrors();
-    const Arguments args(argc, argv, "preProcess",
-                         "Generates the initial particles of a case from system/preProcessDict "
-                         "(and constant/fluidProperties) into 0/particles.vtp.");
-    if (args.helpRequested()) {
-      fmt::print("{}", args.usage());
-      return exitCode::ok;
-    }
-    const fs::path caseDir = args.caseDir();
-    log::banner("preProcess", args.commandLine(), fs::absolute(caseDir).lexically_normal().string());
-
-    const Dictionary dict = Dictionary::read(caseDir / "system" / "preProcessDict");
-    const geometry::Geometry geometry = geometry::readPreProcessDict(dict);
-    geometry::checkBlocksAgainstWalls(geometry, dict.fileName());
-    const double H = geometry::referenceDepth(geometry);
-    const std::string noFluid = fmt::format(
-        "{}: fluidBlocks: no fluid particle was made (blocks thinner than one spacing dx or "
-        "covered by walls)", dict.fileName());
-    if (!(H > 0.0)) throw InputError(noFluid);
-    const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
-    const FluidProperties fluid = readFluidProperties(fluidDict, H, geometry.dimension);
-    // The hydrostatic start measures depth along z, with the vertical part of gravity.
-    if (!(fluid.g[2] < 0.0)) {
-      throw InputError(fmt::format("{}: g: the hydrostatic start needs gravity pointing down "
-                                   "(negative z component), got [{}, {}, {}]", fluidDict.fileName(),
-                                   fluid.g[0], fluid.g[1], fluid.g[2]));
-    }
-    if (fluid.g[0] != 0.0 || fluid.g[1] != 0.0) {
-      log::warning("g has horizontal components: the hydrostatic start uses only g_z = {}", fluid.g[2]);
-    }
-    log::settings(dict.fileName(), dict.settings());
-    log::settings(fluidDict.fileName(), fluidDict.settings());
-    log::info("Speed of sound c0 = {:.6g} m/s ({}), B = {:.6g} Pa\n", fluid.c0, fluid.c0Origin,
-              fluid.equationOfState().B);
-
-    geometry::GenerationReport report;
-    io::ParticleFileData data =
-        geometry::generateParticles(geometry, fluid.equationOfState(), -fluid.g[2], report);
-    if (std::count(data.kind.begin(), data.kind.end(), std::uint8_t{0}) == 0) {
-      throw InputError(noFluid);
-    }
-
-    for (const auto& block : report.blocks) {
-      for (const auto& note : block.adjustments) log::info("Fluid block '{}': {}", block.name, note);
-      log::info("Fluid block '{}': {} particles, hydrostatic from surface z = {:.6g} m", block.name,
-                block.particles, block.surface);
-    }
-    log::info("Dropped {} fluid lattice points closer than 0.75 dx to a boundary particle, "
-              "{} boundary points shared by two plates", report.droppedNearBoundary,
-              report.duplicateBoundary);
-    log::info("\nBodies:");
-    for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
-      log::info("    body {:<3} {:<16} {:<16} {} particles", b, geometry.bodies[b].name,
-                kindName(geometry.bodies[b].kind), report.particlesPerBody[b]);
-    }
-    std::array<std::size_t, 3> perKind{};
-    for (auto k : data.kind) ++perKind[k];
-    log::info("Particles: {} total: {} fluid, {} fixed boundary, {} moving boundary", data.size(),
-              perKind[0], perKind[1], perKind[2]);
-    log::info("Mass per particle {:.6g} kg, h/dx set in system/sphSchemes\n",
-              data.mass.empty() ? 0.0 : data.mass.front());
-
-    const auto existing = io::listTimeDirectories(caseDir);
-    for (const auto& t : existing) {
-      if (t.value > 0.0) {
-        log::warning("the case already has time directories after 0 (e.g. {}): they belong to the "
-                     "old particles; run Allclean (or remove them) before sphFoam", t.name);
-        break;
-      }
-    }
-    writeInitialState(caseDir, data);
-    log::info("Wrote {}", (caseDir / "0" / "particles.vtp").string());
-    log::info("End");
-    return exitCode::ok;
-  } catch (const InputError& e) {
-    fmt::print(stderr, "preProcess: error: {}\n", e.what());
-    return exitCode::badInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "preProcess: error: {}\n", e.what());
-    return exitCode::badInput;
-  }
+  io::captureVtkErrors();
+  return runApplication(
+      argc, argv, "preProcess",
+      "Generates the initial particles of a case from system/preProcessDict "
+      "(and constant/fluidProperties) into 0/particles.vtp.",
+      [](const Arguments&, const fs::path& caseDir) { return preProcess(caseDir); });
 }
 
 }  // namespace sph

@@ -43,10 +43,9 @@ class PredictorCorrector {
   // of the state the rates were taken at. Each particle reads and writes only its own entries,
   // so the outputs may alias p's arrays.
   static void update(const ParticleSet<Dim>& p, const Rates<Dim>& rates,
-                     const std::vector<Vec<Dim>>& vAtRates, double t0, double t1,
-                     double step, const BoundaryKinematics<Dim>& boundaries,
-                     std::vector<Vec<Dim>>& xOut, std::vector<Vec<Dim>>& vOut,
-                     std::vector<double>& rhoOut, bool extrapolate) {
+                     const std::vector<Vec<Dim>>& vAtRates, double t0, double t1, double step,
+                     const BoundaryKinematics<Dim>& boundaries, std::vector<Vec<Dim>>& xOut,
+                     std::vector<Vec<Dim>>& vOut, std::vector<double>& rhoOut, bool extrapolate) {
     const long n = static_cast<long>(p.size());
 #pragma omp parallel for schedule(static)
     for (long ii = 0; ii < n; ++ii) {

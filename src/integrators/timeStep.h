@@ -11,8 +11,8 @@
 namespace sph {
 
 struct TimeStepLimits {
-  double force = std::numeric_limits<double>::infinity();    // min sqrt(h/|a|) over fluid
-  double acoustic = std::numeric_limits<double>::infinity(); // min h/(c + max mu)
+  double force = std::numeric_limits<double>::infinity();     // min sqrt(h/|a|) over fluid
+  double acoustic = std::numeric_limits<double>::infinity();  // min h/(c + max mu)
   double stable(double cfl) const { return cfl * std::min(force, acoustic); }
 };
 

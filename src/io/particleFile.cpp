@@ -156,22 +156,14 @@ class VtkMessageScope {
 // CommonMisc, a VTK module the project does not otherwise need.
 std::string errorCodeText(unsigned long code) {
   switch (code) {
-    case vtkErrorCode::FileNotFoundError:
-      return "file not found";
-    case vtkErrorCode::CannotOpenFileError:
-      return "cannot open file";
-    case vtkErrorCode::UnrecognizedFileTypeError:
-      return "unrecognized file type";
-    case vtkErrorCode::PrematureEndOfFileError:
-      return "premature end of file";
-    case vtkErrorCode::FileFormatError:
-      return "file format error";
-    case vtkErrorCode::NoFileNameError:
-      return "no file name";
-    case vtkErrorCode::OutOfDiskSpaceError:
-      return "out of disk space";
-    default:
-      return fmt::format("VTK error code {}", code);
+    case vtkErrorCode::FileNotFoundError: return "file not found";
+    case vtkErrorCode::CannotOpenFileError: return "cannot open file";
+    case vtkErrorCode::UnrecognizedFileTypeError: return "unrecognized file type";
+    case vtkErrorCode::PrematureEndOfFileError: return "premature end of file";
+    case vtkErrorCode::FileFormatError: return "file format error";
+    case vtkErrorCode::NoFileNameError: return "no file name";
+    case vtkErrorCode::OutOfDiskSpaceError: return "out of disk space";
+    default: return fmt::format("VTK error code {}", code);
   }
 }
 
@@ -272,11 +264,17 @@ struct BadStructure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-[[noreturn]] void bad(const std::string& reason) { throw BadStructure(reason); }
+[[noreturn]] void bad(const std::string& reason) {
+  throw BadStructure(reason);
+}
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool isSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
 
-bool allSpace(std::string_view text) { return std::all_of(text.begin(), text.end(), isSpace); }
+bool allSpace(std::string_view text) {
+  return std::all_of(text.begin(), text.end(), isSpace);
+}
 
 std::string_view trim(std::string_view text) {
   while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);
@@ -1066,16 +1064,17 @@ class ParticleFileReader {
   }
 
   // positive: density and mass must be > 0 (a state the solver can start from).
-  void readScalar(const char* name, std::vector<double>& out,
-                  const std::vector<std::int64_t>& ids, bool positive = false) const {
+  void readScalar(const char* name, std::vector<double>& out, const std::vector<std::int64_t>& ids,
+                  bool positive = false) const {
     vtkDataArray* array = pointArray(name, 1);
     out.resize(static_cast<std::size_t>(n_));
     for (vtkIdType i = 0; i < n_; ++i) {
       const double v = array->GetComponent(i, 0);
       if (!std::isfinite(v)) throwNotFinite(name, v, ids[static_cast<std::size_t>(i)]);
       if (positive && !(v > 0.0)) {
-        throw InputError(readError(file_, fmt::format("'{}' of particle id {} is {}: it must be > 0",
-                                                      name, ids[static_cast<std::size_t>(i)], v)));
+        throw InputError(
+            readError(file_, fmt::format("'{}' of particle id {} is {}: it must be > 0", name,
+                                         ids[static_cast<std::size_t>(i)], v)));
       }
       out[static_cast<std::size_t>(i)] = v;
     }

@@ -15,12 +15,12 @@ using Vec3 = std::array<double, 3>;
 
 struct ParticleFileData {
   // --- field data (case metadata) ---
-  int dimension = 2;             // 2 or 3
-  double dx = 0;                 // particle spacing (m)
+  int dimension = 2;              // 2 or 3
+  double dx = 0;                  // particle spacing (m)
   Vec3 domainMin{}, domainMax{};  // case domain (m)
-  double referenceDepth = 0;     // deepest water column at preProcess time (m), for c0 = coef sqrt(gH)
-  double bedLevel = 0;           // z of the channel bed (m), for post-processing heights
-  double time = 0;               // written as TimeValue (ParaView reads it)
+  double referenceDepth = 0;  // deepest water column at preProcess time (m), for c0 = coef sqrt(gH)
+  double bedLevel = 0;        // z of the channel bed (m), for post-processing heights
+  double time = 0;            // written as TimeValue (ParaView reads it)
   std::vector<std::string> bodyNames;  // body id -> name (index = body id)
 
   // --- point data, one entry per particle ---
@@ -37,8 +37,8 @@ struct ParticleFileData {
 };
 
 struct WriteOptions {
-  bool binary = true;        // appended raw binary (float64 state); false: ascii
-  bool compressed = false;   // zlib compression of the appended data
+  bool binary = true;       // appended raw binary (float64 state); false: ascii
+  bool compressed = false;  // zlib compression of the appended data
 };
 
 // Writes the particles to file (overwriting it). Particles are written in the order given;

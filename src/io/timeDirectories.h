@@ -9,8 +9,8 @@
 namespace sph::io {
 
 struct TimeDirectory {
-  double value;       // the time the name stands for
-  std::string name;   // directory name, e.g. "0.05"
+  double value;      // the time the name stands for
+  std::string name;  // directory name, e.g. "0.05"
 };
 
 // Directory name of a time value in OpenFOAM's "general" format with `precision` significant

@@ -8,7 +8,10 @@ struct ArtificialViscosity {
   double alpha, beta, h, eta2;
 
   ArtificialViscosity(double alpha_, double beta_, double smoothingLength)
-      : alpha(alpha_), beta(beta_), h(smoothingLength), eta2(0.01 * smoothingLength * smoothingLength) {}
+      : alpha(alpha_),
+        beta(beta_),
+        h(smoothingLength),
+        eta2(0.01 * smoothingLength * smoothingLength) {}
 
   double mu(double vDotX, double r2) const { return h * vDotX / (r2 + eta2); }
 

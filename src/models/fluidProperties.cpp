@@ -17,7 +17,9 @@ FluidProperties readFluidProperties(const Dictionary& dict, double referenceDept
   p.gamma = dict.scalar("gamma", 7.0, Bounds::leftOpen(1.0, 20.0));
   const auto g = dict.scalarList("g", std::vector<double>{0.0, 0.0, -9.81}, {3});
   if (dimension == 2 && g[1] != 0.0) {
-    dict.fail("g", fmt::format("a 2D case lives in the x-z plane, so the y component must be 0, got {}", g[1]));
+    dict.fail("g",
+              fmt::format("a 2D case lives in the x-z plane, so the y component must be 0, got {}",
+                          g[1]));
   }
   p.g = {g[0], g[1], g[2]};
   if (dict.found("c0") && dict.found("c0Coefficient")) {

@@ -11,9 +11,9 @@ namespace sph {
 struct FluidProperties {
   double rho0 = 1000.0;
   double gamma = 7.0;
-  double c0 = 0.0;               // effective speed of sound (m/s)
+  double c0 = 0.0;  // effective speed of sound (m/s)
   std::array<double, 3> g{0.0, 0.0, -9.81};
-  std::string c0Origin;          // how c0 was obtained, for the log
+  std::string c0Origin;  // how c0 was obtained, for the log
 
   Tait equationOfState() const { return Tait(rho0, gamma, c0); }
   double gravityMagnitude() const;

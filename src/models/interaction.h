@@ -30,7 +30,7 @@ struct PairState {
   double mass;
   double pressureOverRho2;  // P / rho^2
   double soundSpeed;
-  double xsphWeight;        // 1 where XSPH counts this particle as a neighbour, else 0
+  double xsphWeight;  // 1 where XSPH counts this particle as a neighbour, else 0
 };
 
 // What one evaluation produces, per particle.
@@ -67,7 +67,12 @@ void packState(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
     const std::size_t i = static_cast<std::size_t>(ii);
     const double r = rho[i];
     const bool fluid = p.kind[i] == Kind::fluid;
-    out[i] = {x[i], v[i], r, p.mass[i], eos.pressure(r) / (r * r), eos.soundSpeed(r),
+    out[i] = {x[i],
+              v[i],
+              r,
+              p.mass[i],
+              eos.pressure(r) / (r * r),
+              eos.soundSpeed(r),
               (xsph == XsphMode::all || fluid) ? 1.0 : 0.0};
   }
 }
@@ -129,8 +134,9 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       double pressureTerm = pi.pressureOverRho2 + pj.pressureOverRho2;
       if constexpr (Viscosity) {
         // Monaghan's term acts on approaching pairs only; a select, not a branch.
-        const double viscous = (-av.alpha * 0.5 * (pi.soundSpeed + pj.soundSpeed) * mu +
-                                av.beta * mu * mu) * invRhoMean;
+        const double viscous =
+            (-av.alpha * 0.5 * (pi.soundSpeed + pj.soundSpeed) * mu + av.beta * mu * mu) *
+            invRhoMean;
         pressureTerm += vDotX < 0.0 ? viscous : 0.0;
       }
       acc -= (pj.mass * pressureTerm * F) * xij;

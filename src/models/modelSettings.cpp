@@ -5,8 +5,8 @@
 namespace sph {
 
 ModelSettings readModelSettings(const Dictionary& dict) {
-  dict.allowOnly({"kernel", "hdx", "timeScheme", "viscosity", "xsph", "densityFilter",
-                  "boundary", "densityLimits"});
+  dict.allowOnly({"kernel", "hdx", "timeScheme", "viscosity", "xsph", "densityFilter", "boundary",
+                  "densityLimits"});
   ModelSettings s;
   s.kernel = dict.word("kernel", "cubicSpline", kernelNames()) == "wendlandC2"
                  ? KernelType::wendlandC2
@@ -16,7 +16,8 @@ ModelSettings readModelSettings(const Dictionary& dict) {
 
   const Dictionary viscosity = dict.optionalSubDict("viscosity");
   viscosity.allowOnly({"model", "alpha", "beta"});
-  s.artificialViscosity = viscosity.word("model", "artificial", {"none", "artificial"}) == "artificial";
+  s.artificialViscosity =
+      viscosity.word("model", "artificial", {"none", "artificial"}) == "artificial";
   if (s.artificialViscosity) {
     s.alpha = viscosity.scalar("alpha", 0.08, Bounds::closed(0.0, 10.0));
     s.beta = viscosity.scalar("beta", 0.0, Bounds::closed(0.0, 10.0));
@@ -40,10 +41,12 @@ ModelSettings readModelSettings(const Dictionary& dict) {
   boundary.allowOnly({"model"});
   boundary.word("model", "dynamic", {"dynamic"});
 
-  const auto limits = dict.scalarList("densityLimits", std::vector<double>{0.7, 1.3}, {2}, Bounds::positive());
+  const auto limits =
+      dict.scalarList("densityLimits", std::vector<double>{0.7, 1.3}, {2}, Bounds::positive());
   if (!(limits[0] < 1.0 && limits[1] > 1.0)) {
     dict.fail("densityLimits", fmt::format("expected [min, max] around 1 (relative to rho0), got "
-                                           "[{}, {}]", limits[0], limits[1]));
+                                           "[{}, {}]",
+                                           limits[0], limits[1]));
   }
   s.densityMin = limits[0];
   s.densityMax = limits[1];
@@ -57,13 +60,15 @@ std::vector<std::string> ModelSettings::describe(double dx) const {
   lines.push_back("time scheme       predictorCorrector (2 evaluations per step)");
   lines.push_back("continuity        drho/dt = sum m_j v_ij . grad W_ij");
   lines.push_back("equation of state Tait");
-  lines.push_back(artificialViscosity
-                      ? fmt::format("viscosity         artificial (Monaghan), alpha = {}, beta = {}", alpha, beta)
-                      : std::string("viscosity         none"));
-  lines.push_back(xsph == XsphMode::off ? std::string("XSPH              off")
-                                        : fmt::format("XSPH              epsilon = {}, neighbours: {}",
-                                                      xsphEpsilon,
-                                                      xsph == XsphMode::all ? "fluid and boundary" : "fluid"));
+  lines.push_back(
+      artificialViscosity
+          ? fmt::format("viscosity         artificial (Monaghan), alpha = {}, beta = {}", alpha,
+                        beta)
+          : std::string("viscosity         none"));
+  lines.push_back(xsph == XsphMode::off
+                      ? std::string("XSPH              off")
+                      : fmt::format("XSPH              epsilon = {}, neighbours: {}", xsphEpsilon,
+                                    xsph == XsphMode::all ? "fluid and boundary" : "fluid"));
   lines.push_back(shepard ? fmt::format("density filter    Shepard every {} steps", shepardInterval)
                           : std::string("density filter    none"));
   lines.push_back("boundary          dynamic boundary particles");

@@ -30,8 +30,10 @@ class CellList {
       // A periodic axis needs three cells of at least the support, so that every neighbour is
       // reached through its nearest image and no cell is visited twice.
       if (domain.periodic[a] && n < 3) {
-        throw InputError(fmt::format("periodic axis {} is {} long: it must be at least three "
-                                     "kernel supports ({})", a, L, 3 * minCellSize));
+        throw InputError(
+            fmt::format("periodic axis {} is {} long: it must be at least three "
+                        "kernel supports ({})",
+                        a, L, 3 * minCellSize));
       }
       counts_[a] = n;
       size_[a] = domain.periodic[a] ? L / n : std::max(L / n, minCellSize);
@@ -40,8 +42,10 @@ class CellList {
       nCells_ *= static_cast<std::size_t>(n);
       // Cell keys are 32-bit and the cell array is dense: refuse what would not fit.
       if (nCells_ > maxCells) {
-        throw InputError(fmt::format("the domain needs more than {} cells of {} m: make it "
-                                     "smaller or the particle spacing larger", maxCells, minCellSize));
+        throw InputError(
+            fmt::format("the domain needs more than {} cells of {} m: make it "
+                        "smaller or the particle spacing larger",
+                        maxCells, minCellSize));
       }
     }
   }
@@ -61,7 +65,8 @@ class CellList {
       // or n, and predicted half-step positions may overshoot slightly: the border cell and
       // the periodic shift of its stencil keep those exact too.
       const double cell = std::floor((p[a] - domain_.min[a]) / size_[a]);
-      const int c = cell >= 0.0 ? static_cast<int>(std::min(cell, static_cast<double>(counts_[a] - 1))) : 0;
+      const int c =
+          cell >= 0.0 ? static_cast<int>(std::min(cell, static_cast<double>(counts_[a] - 1))) : 0;
       key += static_cast<std::uint32_t>(c) * stride_[a];
     }
     return key;
@@ -79,7 +84,8 @@ class CellList {
     for (std::size_t c = 0; c < nCells_; ++c) cellStart_[c + 1] += cellStart_[c];
     sorted_.resize(n);
     fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted_[fill_[cellOfParticle_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      sorted_[fill_[cellOfParticle_[i]]++] = static_cast<std::uint32_t>(i);
     for (std::size_t c = 0; c < nCells_; ++c) {
       auto first = sorted_.begin() + cellStart_[c], last = sorted_.begin() + cellStart_[c + 1];
       if (last - first > 1) {

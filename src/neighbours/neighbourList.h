@@ -93,7 +93,8 @@ class NeighbourList {
       std::uint32_t* const first = out;
       cells_.forEachCandidate(i, [&](std::uint32_t j, const Vec<Dim>& shift) {
         if (j == i || (!iFluid && kind[j] != Kind::fluid)) return;
-        if ((x[i] - (x[j] + shift)).squaredNorm() < reach2) *out++ = (j << shiftBits) | shiftCode(shift);
+        if ((x[i] - (x[j] + shift)).squaredNorm() < reach2)
+          *out++ = (j << shiftBits) | shiftCode(shift);
       });
       // Sum order by neighbour id (insertion sort: the lists are short and nearly sorted).
       for (std::uint32_t* a = first + 1; a < out; ++a) {
@@ -111,13 +112,25 @@ class NeighbourList {
   }
 
   // The list of particle i: entries in [begin, end); decode with index() and shift().
-  const std::uint32_t* begin(std::size_t i) const { return entries_.data() + count_[i]; }
-  const std::uint32_t* end(std::size_t i) const { return entries_.data() + count_[i + 1]; }
-  static std::uint32_t index(std::uint32_t entry) { return entry >> shiftBits; }
-  const Vec<Dim>& shift(std::uint32_t entry) const { return shifts_[entry & shiftMask]; }
+  const std::uint32_t* begin(std::size_t i) const {
+    return entries_.data() + count_[i];
+  }
+  const std::uint32_t* end(std::size_t i) const {
+    return entries_.data() + count_[i + 1];
+  }
+  static std::uint32_t index(std::uint32_t entry) {
+    return entry >> shiftBits;
+  }
+  const Vec<Dim>& shift(std::uint32_t entry) const {
+    return shifts_[entry & shiftMask];
+  }
 
-  std::size_t entries() const { return entries_.size(); }
-  long builds() const { return builds_; }
+  std::size_t entries() const {
+    return entries_.size();
+  }
+  long builds() const {
+    return builds_;
+  }
 
  private:
   std::uint32_t shiftCode(const Vec<Dim>& shift) const {

@@ -12,7 +12,9 @@ namespace sph {
 
 enum class Kind : std::uint8_t { fluid = 0, fixedBoundary = 1, movingBoundary = 2 };
 
-inline bool isBoundary(Kind k) { return k != Kind::fluid; }
+inline bool isBoundary(Kind k) {
+  return k != Kind::fluid;
+}
 
 template <int Dim>
 struct ParticleSet {

@@ -13,18 +13,18 @@
 namespace sph::postProcess {
 
 struct FrontSettings {
-  double origin = 0.0;        // x of the reference line (the reservoir's back wall)
-  double bedLevel = 0.0;      // z of the bed
-  double threshold = 0.04;    // height above the bed that counts as the bore (m)
-  double linkLength = 0.0;    // 0: 1.5 dx
-  double columnWidth = 0.0;   // 0: 2 dx
+  double origin = 0.0;       // x of the reference line (the reservoir's back wall)
+  double bedLevel = 0.0;     // z of the bed
+  double threshold = 0.04;   // height above the bed that counts as the bore (m)
+  double linkLength = 0.0;   // 0: 1.5 dx
+  double columnWidth = 0.0;  // 0: 2 dx
 };
 
 struct FrontResult {
-  double front = 0.0;         // furthest x of the main body, from origin
-  double bore = 0.0;          // furthest x of a column above the threshold, from origin (NaN if none)
-  std::size_t mainBody = 0;   // particles in the main body
-  std::size_t fluid = 0;      // fluid particles in all
+  double front = 0.0;  // furthest x of the main body, from origin
+  double bore = 0.0;   // furthest x of a column above the threshold, from origin (NaN if none)
+  std::size_t mainBody = 0;  // particles in the main body
+  std::size_t fluid = 0;     // fluid particles in all
 };
 
 FrontResult trackFront(const io::ParticleFileData& particles, const FrontSettings& settings);

@@ -18,7 +18,8 @@ std::string uniformTimeText(const TimeState& t, const std::string& name) {
 }
 
 void writeStateFiles(const std::filesystem::path& dir, const io::ParticleFileData& data,
-                     const TimeState& time, const std::string& name, const WriteSettings& settings) {
+                     const TimeState& time, const std::string& name,
+                     const WriteSettings& settings) {
   io::writeParticles(dir / "particles.vtp", data, settings.file);
   std::filesystem::create_directories(dir / "uniform");
   io::writeFileAtomically(dir / "uniform" / "time", uniformTimeText(time, name));
@@ -26,8 +27,9 @@ void writeStateFiles(const std::filesystem::path& dir, const io::ParticleFileDat
 
 }  // namespace
 
-std::string writeTimeDirectory(const std::filesystem::path& caseDir, const io::ParticleFileData& data,
-                               const TimeState& time, const WriteSettings& settings) {
+std::string writeTimeDirectory(const std::filesystem::path& caseDir,
+                               const io::ParticleFileData& data, const TimeState& time,
+                               const WriteSettings& settings) {
   const std::string name = io::timeName(time.value, settings.timePrecision);
   io::StagedDirectory staged(caseDir / name);
   writeStateFiles(staged.path(), data, time, name, settings);

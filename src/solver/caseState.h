@@ -21,8 +21,9 @@ struct WriteSettings {
 };
 
 // Writes <case>/<timeName>/ crash-safely (staged under .tmp and renamed) and returns its name.
-std::string writeTimeDirectory(const std::filesystem::path& caseDir, const io::ParticleFileData& data,
-                               const TimeState& time, const WriteSettings& settings);
+std::string writeTimeDirectory(const std::filesystem::path& caseDir,
+                               const io::ParticleFileData& data, const TimeState& time,
+                               const WriteSettings& settings);
 
 // Writes a broken state to <case>/<timeName>.failed/ for inspection; never a time directory.
 std::filesystem::path writeFailedState(const std::filesystem::path& caseDir,

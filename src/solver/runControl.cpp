@@ -29,7 +29,8 @@ RunControl readRunControl(const Dictionary& dict) {
                                       : RunControl::StopAt::nextWrite;
   c.endTime = dict.scalar("endTime", Bounds::positive());
   if (c.startFrom == RunControl::StartFrom::startTime && c.endTime <= c.startTime) {
-    dict.fail("endTime", fmt::format("must be after startTime ({}), got {}", c.startTime, c.endTime));
+    dict.fail("endTime",
+              fmt::format("must be after startTime ({}), got {}", c.startTime, c.endTime));
   }
 
   c.adjustTimeStep = dict.boolean("adjustTimeStep", true);

@@ -98,7 +98,8 @@ class Simulation {
   // "" if the state is sound, else what broke: non-finite values, density outside the limits,
   // a fluid particle outside the domain.
   std::string breakdown() const {
-    const double lo = setup_.models.densityMin * eos_.rho0, hi = setup_.models.densityMax * eos_.rho0;
+    const double lo = setup_.models.densityMin * eos_.rho0,
+                 hi = setup_.models.densityMax * eos_.rho0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
       const double rho = particles_.density[i];
       if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
@@ -106,9 +107,10 @@ class Simulation {
         return fmt::format("non-finite state of particle id {}", particles_.id[i]);
       }
       if (rho < lo || rho > hi) {
-        return fmt::format("density {:.6g} of particle id {} outside [{:.6g}, {:.6g}] kg/m^3 "
-                           "(densityLimits in system/sphSchemes)",
-                           rho, particles_.id[i], lo, hi);
+        return fmt::format(
+            "density {:.6g} of particle id {} outside [{:.6g}, {:.6g}] kg/m^3 "
+            "(densityLimits in system/sphSchemes)",
+            rho, particles_.id[i], lo, hi);
       }
       if (particles_.kind[i] == Kind::fluid && !setup_.domain.contains(particles_.position[i])) {
         return fmt::format("fluid particle id {} left the domain", particles_.id[i]);
@@ -120,7 +122,8 @@ class Simulation {
   double maxFluidSpeed() const {
     double v2 = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-      if (particles_.kind[i] == Kind::fluid) v2 = std::max(v2, particles_.velocity[i].squaredNorm());
+      if (particles_.kind[i] == Kind::fluid)
+        v2 = std::max(v2, particles_.velocity[i].squaredNorm());
     }
     return std::sqrt(v2);
   }

@@ -12,7 +12,7 @@
 
 #include <fmt/format.h>
 
-#include "core/arguments.h"
+#include "core/application.h"
 #include "core/dictionary.h"
 #include "core/errors.h"
 #include "core/log.h"
@@ -140,7 +140,8 @@ class TimeLoop {
     // A start state that is already broken is bad input, not a breakdown of this run.
     if (const std::string broken = sim_->breakdown(); !broken.empty()) {
       throw InputError(fmt::format("{}: the start state is not sound: {}",
-                                   (in_.caseDir / in_.startName / "particles.vtp").string(), broken));
+                                   (in_.caseDir / in_.startName / "particles.vtp").string(),
+                                   broken));
     }
     writeSettings_ = {{in_.control.binary, in_.control.compression}, in_.control.timePrecision};
   }
@@ -148,7 +149,8 @@ class TimeLoop {
   int run() {
     const auto& p = sim_->particles();
     log::info("Particles: {} ({} fluid, {} fixed boundary, {} moving boundary), {}D", p.size(),
-              p.count(Kind::fluid), p.count(Kind::fixedBoundary), p.count(Kind::movingBoundary), Dim);
+              p.count(Kind::fluid), p.count(Kind::fixedBoundary), p.count(Kind::movingBoundary),
+              Dim);
     log::settings("Active models:", in_.models.describe(in_.start.dx));
     log::info("Threads: {}", omp_get_max_threads());
     log::info("Starting time loop at t = {} (step {})\n", sim_->time(), sim_->stepIndex());
@@ -200,14 +202,17 @@ class TimeLoop {
       }
     }
 
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     const long steps = sim_->stepIndex() - firstStep;
     const double particleSteps = particleCount * static_cast<double>(steps);
     log::info("\nEnd of run: t = {}, {} steps, {} particles", sim_->time(), steps, p.size());
-    log::info("Wall time {:.3f} s, {:.4g} particle-steps per second ({} evaluations per step, "
-              "{:.1f} ns per particle-step, {} threads)",
-              wall, wall > 0 ? particleSteps / wall : 0.0, Simulation<Dim>::Integrator::evaluationsPerStep,
-              particleSteps > 0 ? wall / particleSteps * 1e9 : 0.0, omp_get_max_threads());
+    log::info(
+        "Wall time {:.3f} s, {:.4g} particle-steps per second ({} evaluations per step, "
+        "{:.1f} ns per particle-step, {} threads)",
+        wall, wall > 0 ? particleSteps / wall : 0.0,
+        Simulation<Dim>::Integrator::evaluationsPerStep,
+        particleSteps > 0 ? wall / particleSteps * 1e9 : 0.0, omp_get_max_threads());
     return exitCode;
   }
 
@@ -257,9 +262,7 @@ class TimeLoop {
     return false;
   }
 
-  void write() {
-    fillAndWrite(sim_->particles(), {sim_->time(), sim_->stepIndex(), lastDeltaT_});
-  }
+  void write() { fillAndWrite(sim_->particles(), {sim_->time(), sim_->stepIndex(), lastDeltaT_}); }
 
   // The current state, unless it is on disk already (just written, or the start state).
   void writeIfNew() {
@@ -268,7 +271,8 @@ class TimeLoop {
 
   void fillAndWrite(const ParticleSet<Dim>& particles, const TimeState& time) {
     const Tait& eos = sim_->equationOfState();
-    io::fillParticleData(particles, [&](double rho) { return eos.pressure(rho); }, metadata_);
+    io::fillParticleData(
+        particles, [&](double rho) { return eos.pressure(rho); }, metadata_);
     metadata_.time = time.value;
     // A name already taken by another time of this run (too few digits for the step) gets
     // more digits rather than overwriting it, as OpenFOAM does.
@@ -309,11 +313,11 @@ class TimeLoop {
     const TimeState good{sim_->previousTime(), sim_->previousStepIndex(), lastDeltaT_};
     if (lastWrittenTime_ != good.value) fillAndWrite(sim_->previousState(), good);
     const Tait& eos = sim_->equationOfState();
-    io::fillParticleData(sim_->particles(), [&](double rho) { return eos.pressure(rho); }, metadata_);
+    io::fillParticleData(
+        sim_->particles(), [&](double rho) { return eos.pressure(rho); }, metadata_);
     metadata_.time = sim_->time();
-    const fs::path failed =
-        writeFailedState(in_.caseDir, metadata_, {sim_->time(), sim_->stepIndex(), lastDeltaT_},
-                         writeSettings_);
+    const fs::path failed = writeFailedState(
+        in_.caseDir, metadata_, {sim_->time(), sim_->stepIndex(), lastDeltaT_}, writeSettings_);
     fmt::print(stderr,
                "sphFoam: numerical breakdown at t = {} (step {}): {}; last good state in {}, "
                "broken state in {}\n",
@@ -325,11 +329,12 @@ class TimeLoop {
     const auto [rhoMin, rhoMax] = sim_->fluidDensityRange();
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    log::info("Time = {:<8} deltaT = {:.4e}  steps = {:<7} particles = {}  max|U| = {:.4f} m/s  "
-              "rho = [{:.2f}, {:.2f}]  elapsed = {:.2f} s",
-              io::timeName(sim_->time(), in_.control.timePrecision), lastDeltaT_,
-              sim_->stepIndex() - lastStepsAtWrite_, sim_->particles().size(),
-              sim_->maxFluidSpeed(), rhoMin, rhoMax, elapsed);
+    log::info(
+        "Time = {:<8} deltaT = {:.4e}  steps = {:<7} particles = {}  max|U| = {:.4f} m/s  "
+        "rho = [{:.2f}, {:.2f}]  elapsed = {:.2f} s",
+        io::timeName(sim_->time(), in_.control.timePrecision), lastDeltaT_,
+        sim_->stepIndex() - lastStepsAtWrite_, sim_->particles().size(), sim_->maxFluidSpeed(),
+        rhoMin, rhoMax, elapsed);
     lastStepsAtWrite_ = sim_->stepIndex();
     std::fflush(stdout);
   }
@@ -380,41 +385,30 @@ class TimeLoop {
   WriteSettings writeSettings_;
   double nextWriteTime_ = 0.0;
   double lastDeltaT_ = 0.0;
-  double lastWrittenTime_ = 0.0;          // the start state is on disk already
+  double lastWrittenTime_ = 0.0;  // the start state is on disk already
   long lastStepsAtWrite_ = 0;
-  std::vector<std::string> written_;      // by this run, oldest first (for purgeWrite)
+  std::vector<std::string> written_;             // by this run, oldest first (for purgeWrite)
   std::map<std::string, double> writtenValues_;  // name -> time, to catch name collisions
 };
 
 }  // namespace
 
 int sphFoamMain(int argc, char** argv) {
-  try {
-    io::captureVtkErrors();
-    const Arguments args(argc, argv, "sphFoam",
-                         "Weakly-compressible SPH solver for free-surface flows: advances the "
-                         "particles of a case from its start time directory to endTime.");
-    if (args.helpRequested()) {
-      fmt::print("{}", args.usage());
-      return exitCode::ok;
-    }
-    const fs::path caseDir = args.caseDir();
-    log::banner("sphFoam", args.commandLine(), fs::absolute(caseDir).lexically_normal().string());
-    CaseInput in = readCase(caseDir);
-    if (in.finished) {
-      log::info("The latest time {} is at or after endTime {}: nothing to do\nEnd", in.startName,
-                in.control.endTime);
-      return exitCode::ok;
-    }
-    if (in.start.dimension == 2) return TimeLoop<2>(std::move(in)).run();
-    return TimeLoop<3>(std::move(in)).run();
-  } catch (const InputError& e) {
-    fmt::print(stderr, "sphFoam: error: {}\n", e.what());
-    return exitCode::badInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "sphFoam: error: {}\n", e.what());
-    return exitCode::badInput;
-  }
+  io::captureVtkErrors();
+  return runApplication(
+      argc, argv, "sphFoam",
+      "Weakly-compressible SPH solver for free-surface flows: advances the particles of a case "
+      "from its start time directory to endTime.",
+      [](const Arguments&, const fs::path& caseDir) {
+        CaseInput in = readCase(caseDir);
+        if (in.finished) {
+          log::info("The latest time {} is at or after endTime {}: nothing to do\nEnd",
+                    in.startName, in.control.endTime);
+          return exitCode::ok;
+        }
+        if (in.start.dimension == 2) return TimeLoop<2>(std::move(in)).run();
+        return TimeLoop<3>(std::move(in)).run();
+      });
 }
 
 }  // namespace sph

@@ -25,11 +25,13 @@ struct BadInput {
   std::string application;
   std::string dictionary;
   std::vector<std::pair<std::string, std::string>> edits;  // text edits that break it
-  std::vector<std::string> expected;   // fragments of the one-line error
+  std::vector<std::string> expected;                       // fragments of the one-line error
 };
 
 // Test names in ctest output, instead of a byte dump of the parameter.
-void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+void PrintTo(const BadInput& bad, std::ostream* os) {
+  *os << bad.name;
+}
 
 // A wet-bed case with its initial particles already made, so that sphFoam's checks are reached.
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
@@ -56,46 +58,109 @@ TEST_P(BadInputTest, OneLineErrorExitCodeOneNothingTouched) {
 }
 
 const std::vector<BadInput> cases = {
-    {"malformedYaml", "sphFoam", "system/controlDict", {{"endTime: 1.5", "endTime: [1.5"}},
+    {"malformedYaml",
+     "sphFoam",
+     "system/controlDict",
+     {{"endTime: 1.5", "endTime: [1.5"}},
      {"system/controlDict:", "malformed YAML"}},
-    {"unknownKey", "sphFoam", "system/controlDict", {{"endTime:", "endTme:"}},
+    {"unknownKey",
+     "sphFoam",
+     "system/controlDict",
+     {{"endTime:", "endTme:"}},
      {"system/controlDict:6:", "unknown key 'endTme'", "did you mean 'endTime'?", "allowed keys:"}},
-    {"wrongType", "sphFoam", "system/controlDict", {{"endTime: 1.5", "endTime: soon"}},
+    {"wrongType",
+     "sphFoam",
+     "system/controlDict",
+     {{"endTime: 1.5", "endTime: soon"}},
      {"system/controlDict:6:", "endTime: expected a number > 0, got 'soon'"}},
-    {"missingKey", "sphFoam", "system/controlDict", {{"endTime: 1.5", ""}},
+    {"missingKey",
+     "sphFoam",
+     "system/controlDict",
+     {{"endTime: 1.5", ""}},
      {"system/controlDict", "missing required key 'endTime'"}},
-    {"negativeEndTime", "sphFoam", "system/controlDict", {{"endTime: 1.5", "endTime: -1"}},
+    {"negativeEndTime",
+     "sphFoam",
+     "system/controlDict",
+     {{"endTime: 1.5", "endTime: -1"}},
      {"endTime: expected a number > 0, got '-1'"}},
-    {"nonFiniteWriteInterval", "sphFoam", "system/controlDict", {{"writeInterval: 0.01", "writeInterval: .nan"}},
+    {"nonFiniteWriteInterval",
+     "sphFoam",
+     "system/controlDict",
+     {{"writeInterval: 0.01", "writeInterval: .nan"}},
      {"writeInterval: expected a number > 0", "not a finite number"}},
-    {"cflTooLarge", "sphFoam", "system/controlDict", {{"cflNumber: 0.2", "cflNumber: 0.5"}},
+    {"cflTooLarge",
+     "sphFoam",
+     "system/controlDict",
+     {{"cflNumber: 0.2", "cflNumber: 0.5"}},
      {"cflNumber: expected a number in (0, 0.4], got '0.5'"}},
-    {"endBeforeStart", "sphFoam", "system/controlDict",
+    {"endBeforeStart",
+     "sphFoam",
+     "system/controlDict",
      {{"startFrom: latestTime", "startFrom: startTime"}, {"startTime: 0", "startTime: 2"}},
      {"endTime: must be after startTime (2), got 1.5"}},
-    {"badWord", "sphFoam", "system/controlDict", {{"writeControl: adjustableRunTime", "writeControl: adjustableRuntime"}}, {"writeControl: expected one of timeStep, runTime, adjustableRunTime",
-                                         "did you mean 'adjustableRunTime'?"}},
-    {"unknownKernel", "sphFoam", "system/sphSchemes", {{"kernel: cubicSpline", "kernel: gaussian"}},
+    {"badWord",
+     "sphFoam",
+     "system/controlDict",
+     {{"writeControl: adjustableRunTime", "writeControl: adjustableRuntime"}},
+     {"writeControl: expected one of timeStep, runTime, adjustableRunTime",
+      "did you mean 'adjustableRunTime'?"}},
+    {"unknownKernel",
+     "sphFoam",
+     "system/sphSchemes",
+     {{"kernel: cubicSpline", "kernel: gaussian"}},
      {"system/sphSchemes:2: kernel: expected one of cubicSpline, wendlandC2, got 'gaussian'"}},
-    {"unknownViscosityModel", "sphFoam", "system/sphSchemes", {{"model: artificial", "model: laminar"}},
+    {"unknownViscosityModel",
+     "sphFoam",
+     "system/sphSchemes",
+     {{"model: artificial", "model: laminar"}},
      {"viscosity.model: expected one of none, artificial, got 'laminar'"}},
-    {"zeroRho0", "sphFoam", "constant/fluidProperties", {{"rho0: 1000", "rho0: 0"}},
+    {"zeroRho0",
+     "sphFoam",
+     "constant/fluidProperties",
+     {{"rho0: 1000", "rho0: 0"}},
      {"constant/fluidProperties:2: rho0: expected a number > 0, got '0'"}},
-    {"negativeSpeedOfSound", "sphFoam", "constant/fluidProperties", {{"c0Coefficient: 13", "c0: -3"}},
+    {"negativeSpeedOfSound",
+     "sphFoam",
+     "constant/fluidProperties",
+     {{"c0Coefficient: 13", "c0: -3"}},
      {"c0: expected a number > 0, got '-3'"}},
-    {"unknownBody", "sphFoam", "constant/motionProperties", {{"gate:", "door:"}},
+    {"unknownBody",
+     "sphFoam",
+     "constant/motionProperties",
+     {{"gate:", "door:"}},
      {"unknown key 'door'", "allowed keys: gate"}},
-    {"motionWithoutEnd", "sphFoam", "constant/motionProperties", {{"  endDisplacement: 0.25", ""}},
+    {"motionWithoutEnd",
+     "sphFoam",
+     "constant/motionProperties",
+     {{"  endDisplacement: 0.25", ""}},
      {"gate", "needs endTime or endDisplacement"}},
-    {"negativeDx", "preProcess", "system/preProcessDict", {{"dx: 0.005", "dx: -0.005"}},
+    {"negativeDx",
+     "preProcess",
+     "system/preProcessDict",
+     {{"dx: 0.005", "dx: -0.005"}},
      {"system/preProcessDict:4: dx: expected a number > 0, got '-0.005'"}},
-    {"blockOutsideDomain", "preProcess", "system/preProcessDict", {{"max: [0.38, 0, 0.15]", "max: [0.38, 0, 0.9]"}}, {"fluidBlocks.reservoir.max", "outside the domain along z"}},
-    {"blockThroughWall", "preProcess", "system/preProcessDict", {{"max: [0.38, 0, 0.15]", "max: [0.6, 0, 0.15]"}}, {"fluidBlocks.reservoir", "crosses wall 'gate' at x = 0.38"}},
+    {"blockOutsideDomain",
+     "preProcess",
+     "system/preProcessDict",
+     {{"max: [0.38, 0, 0.15]", "max: [0.38, 0, 0.9]"}},
+     {"fluidBlocks.reservoir.max", "outside the domain along z"}},
+    {"blockThroughWall",
+     "preProcess",
+     "system/preProcessDict",
+     {{"max: [0.38, 0, 0.15]", "max: [0.6, 0, 0.15]"}},
+     {"fluidBlocks.reservoir", "crosses wall 'gate' at x = 0.38"}},
     // Blocks thinner than one row hold no particle: the case has no fluid.
-    {"noFluid", "preProcess", "system/preProcessDict",
-     {{"max: [0.38, 0, 0.15]", "max: [0.38, 0, 0.002]"}, {"max: [2.0, 0, 0.018]", "max: [2.0, 0, 0.002]"}},
+    {"noFluid",
+     "preProcess",
+     "system/preProcessDict",
+     {{"max: [0.38, 0, 0.15]", "max: [0.38, 0, 0.002]"},
+      {"max: [2.0, 0, 0.018]", "max: [2.0, 0, 0.002]"}},
      {"fluidBlocks: no fluid particle was made"}},
-    {"yInTwoD", "preProcess", "system/preProcessDict", {{"min: [0, 0, 0]\n    max: [0.38", "min: [0, 0.1, 0]\n    max: [0.38"}}, {"y component must be 0"}},
+    {"yInTwoD",
+     "preProcess",
+     "system/preProcessDict",
+     {{"min: [0, 0, 0]\n    max: [0.38", "min: [0, 0.1, 0]\n    max: [0.38"}},
+     {"y component must be 0"}},
     {"unknownOption", "sphFoam", "", {}, {"unknown option '-endTime'"}},
 };
 
@@ -111,8 +176,8 @@ TEST(BadInputOptions, NoTimeDirectoryAndMissingCase) {
   EXPECT_TRUE(c.times().empty());
 
   const std::string missing = (c.dir() / "nowhere").string();
-  const int status = std::system((applicationPath("sphFoam").string() + " -case " + missing +
-                                  " > /dev/null 2>&1").c_str());
+  const int status = std::system(
+      (applicationPath("sphFoam").string() + " -case " + missing + " > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(status), 1);
 }
 

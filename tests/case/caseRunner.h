@@ -87,7 +87,8 @@ class Case {
   }
 
   // Replaces text in a dictionary (for malformed input the YAML editor cannot write).
-  void replace(const std::string& dictionary, const std::string& from, const std::string& to) const {
+  void replace(const std::string& dictionary, const std::string& from,
+               const std::string& to) const {
     const fs::path file = dir_ / dictionary;
     std::string text = readText(file);
     const auto at = text.find(from);

@@ -33,9 +33,11 @@ TEST(Restart, RestartFromPointOneGivesTheSameStateAtPointTwo) {
   ASSERT_EQ(r.exitCode, 0) << r.errors;
   EXPECT_NE(r.output.find("Starting time loop at t = 0.1"), std::string::npos);
   for (const std::string t : {"0.15", "0.2"}) {
-    EXPECT_EQ(readText(full.dir() / t / "particles.vtp"), readText(restarted.dir() / t / "particles.vtp"))
+    EXPECT_EQ(readText(full.dir() / t / "particles.vtp"),
+              readText(restarted.dir() / t / "particles.vtp"))
         << "particles.vtp at " << t << " differs after restart";
-    EXPECT_EQ(readText(full.dir() / t / "uniform" / "time"), readText(restarted.dir() / t / "uniform" / "time"));
+    EXPECT_EQ(readText(full.dir() / t / "uniform" / "time"),
+              readText(restarted.dir() / t / "uniform" / "time"));
   }
 }
 
@@ -55,7 +57,8 @@ TEST(Restart, RunTimeWriteControlRestartsExactly) {
   Case restarted(full, "restart_runTime_from_0.05");
   fs::remove_all(restarted.dir() / "0.1");
   ASSERT_EQ(restarted.run("sphFoam").exitCode, 0);
-  EXPECT_EQ(readText(full.dir() / "0.1" / "particles.vtp"), readText(restarted.dir() / "0.1" / "particles.vtp"));
+  EXPECT_EQ(readText(full.dir() / "0.1" / "particles.vtp"),
+            readText(restarted.dir() / "0.1" / "particles.vtp"));
 }
 
 // SIGTERM during a run: sphFoam finishes the step, writes the state, exits 143; with
@@ -69,8 +72,10 @@ TEST(Restart, SigtermWritesTheStateAndRestartContinues) {
   // Start, wait (at most 60 s) for the 0.02 directory, then send SIGTERM and collect the code.
   const std::string script =
       "OMP_NUM_THREADS=2 " + applicationPath("sphFoam").string() + " -case " + dir + " > " + dir +
-      "/log.sphFoam 2>&1 & pid=$!; n=0; while [ ! -d " + dir + "/0.02 ] && [ $n -lt 1200 ]; do "
-      "sleep 0.05; n=$((n+1)); done; kill -TERM $pid; wait $pid; echo $? > " + dir + "/rc";
+      "/log.sphFoam 2>&1 & pid=$!; n=0; while [ ! -d " + dir +
+      "/0.02 ] && [ $n -lt 1200 ]; do "
+      "sleep 0.05; n=$((n+1)); done; kill -TERM $pid; wait $pid; echo $? > " +
+      dir + "/rc";
   ASSERT_EQ(std::system(("sh -c '" + script + "'").c_str()), 0);
   EXPECT_EQ(readText(c.dir() / "rc"), "143\n") << readText(c.dir() / "log.sphFoam");
   const auto times = c.times();
@@ -93,8 +98,10 @@ TEST(Restart, SigtermWritesTheStateAndRestartContinues) {
 
 TEST(Determinism, SameOutputOnRepeatedRunsAndAnyThreadCount) {
   std::vector<std::string> outputs;
-  for (const auto& [name, threads] : std::vector<std::pair<std::string, int>>{
-           {"determinism_2threads_a", 2}, {"determinism_2threads_b", 2}, {"determinism_1thread", 1}}) {
+  for (const auto& [name, threads] :
+       std::vector<std::pair<std::string, int>>{{"determinism_2threads_a", 2},
+                                                {"determinism_2threads_b", 2},
+                                                {"determinism_1thread", 1}}) {
     Case c = wetBedTo(name, 0.1);
     ASSERT_EQ(c.run("preProcess").exitCode, 0);
     ASSERT_EQ(c.run("sphFoam", threads).exitCode, 0);

@@ -41,7 +41,8 @@ TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
         const auto& v = p.velocity[i];
         const double speed = std::sqrt(v[0] * v[0] + v[2] * v[2]);
         worstSpeed = std::max(worstSpeed, speed);
-        EXPECT_GT(x[0], 0.0) << "fluid particle id " << p.id[i] << " left the tank at t = " << t.name;
+        EXPECT_GT(x[0], 0.0) << "fluid particle id " << p.id[i]
+                             << " left the tank at t = " << t.name;
         EXPECT_LT(x[0], tankLength) << "fluid particle id " << p.id[i] << " at t = " << t.name;
         EXPECT_GT(x[2], 0.0) << "fluid particle id " << p.id[i] << " at t = " << t.name;
         EXPECT_LT(x[2], tankHeight) << "fluid particle id " << p.id[i] << " at t = " << t.name;

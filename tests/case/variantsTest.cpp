@@ -21,7 +21,9 @@ struct Variant {
   std::string name, dictionary, key, value, logLine;
 };
 
-void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+void PrintTo(const Variant& v, std::ostream* os) {
+  *os << v.name;
+}
 
 class WetDamBreakVariant : public ::testing::TestWithParam<Variant> {};
 
@@ -45,12 +47,12 @@ TEST_P(WetDamBreakVariant, RunsAndMovesTheBore) {
 
 INSTANTIATE_TEST_SUITE_P(
     SourceStudy, WetDamBreakVariant,
-    ::testing::Values(
-        Variant{"shepard", "system/sphSchemes", "densityFilter.model", "shepard",
-                "density filter    Shepard every 30 steps"},
-        Variant{"wendland", "system/sphSchemes", "kernel", "wendlandC2", "kernel            wendlandC2"},
-        Variant{"gate2", "constant/motionProperties", "gate.velocity", "[0, 0, 2.0]",
-                "gate.velocity: [0, 0, 2]"}),
+    ::testing::Values(Variant{"shepard", "system/sphSchemes", "densityFilter.model", "shepard",
+                              "density filter    Shepard every 30 steps"},
+                      Variant{"wendland", "system/sphSchemes", "kernel", "wendlandC2",
+                              "kernel            wendlandC2"},
+                      Variant{"gate2", "constant/motionProperties", "gate.velocity", "[0, 0, 2.0]",
+                              "gate.velocity: [0, 0, 2]"}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
@@ -117,7 +119,8 @@ TEST(Breakdown, StopsWithExitCodeTwoAndKeepsTheLastGoodState) {
   ASSERT_GE(times.size(), 1u);
   const double failedTime = std::stod(failed.substr(0, failed.size() - 7));
   EXPECT_LT(times.back().value, failedTime);
-  EXPECT_NE(r.errors.find("last good state in " + times.back().name), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("last good state in " + times.back().name), std::string::npos)
+      << r.errors;
   const io::ParticleFileData good = c.particles(times.back().name);
   EXPECT_GT(good.size(), 4000u);
 }

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/domain.h"
-#include "core/vector.h"
 #include "core/errors.h"
+#include "core/vector.h"
 #include "neighbours/cellList.h"
 
 namespace {
@@ -47,7 +47,8 @@ struct Case {
 // outside and are clamped into the border cells. Ids are distinct, non-contiguous and in an
 // order unrelated to the memory order.
 template <int Dim>
-Case<Dim> makeCase(const Domain<Dim>& domain, double support, int n, double overhang, std::uint64_t seed) {
+Case<Dim> makeCase(const Domain<Dim>& domain, double support, int n, double overhang,
+                   std::uint64_t seed) {
   Case<Dim> c;
   c.domain = domain;
   c.support = support;
@@ -63,7 +64,8 @@ Case<Dim> makeCase(const Domain<Dim>& domain, double support, int n, double over
     c.id.push_back(1000 + 7 * static_cast<std::int64_t>(k));
   }
   // Fisher-Yates with our own generator, so that id order differs from memory order.
-  for (std::size_t k = c.id.size() - 1; k > 0; --k) std::swap(c.id[k], c.id[random.next() % (k + 1)]);
+  for (std::size_t k = c.id.size() - 1; k > 0; --k)
+    std::swap(c.id[k], c.id[random.next() % (k + 1)]);
   return c;
 }
 
@@ -124,7 +126,8 @@ std::vector<std::map<std::int64_t, Vec<Dim>>> bruteForce(const Case<Dim>& c) {
 // within a cell, the particle itself among its candidates with a zero shift.
 template <int Dim>
 struct Search {
-  std::vector<std::vector<Neighbour<Dim>>> candidates;  // per particle (memory index), in call order
+  std::vector<std::vector<Neighbour<Dim>>>
+      candidates;  // per particle (memory index), in call order
   std::vector<std::vector<Neighbour<Dim>>> neighbours;  // the candidates within the support, j != i
 };
 
@@ -165,9 +168,11 @@ Search<Dim> cellListSearch(const Case<Dim>& c, double minCellSize) {
     });
     EXPECT_EQ(self, 1) << "particle " << i << " must be its own candidate exactly once";
     std::sort(seen.begin(), seen.end());
-    EXPECT_EQ(std::adjacent_find(seen.begin(), seen.end()), seen.end()) << "a candidate was reported twice";
+    EXPECT_EQ(std::adjacent_find(seen.begin(), seen.end()), seen.end())
+        << "a candidate was reported twice";
     std::sort(cellRuns.begin(), cellRuns.end());
-    EXPECT_EQ(std::adjacent_find(cellRuns.begin(), cellRuns.end()), cellRuns.end()) << "a cell was visited twice";
+    EXPECT_EQ(std::adjacent_find(cellRuns.begin(), cellRuns.end()), cellRuns.end())
+        << "a cell was visited twice";
     EXPECT_LE(cellRuns.size(), Dim == 2 ? 9u : 27u);
   }
   return s;
@@ -184,11 +189,13 @@ void checkCase(const Case<Dim>& c, double minCellSize, std::uint64_t seed) {
     std::map<std::int64_t, Vec<Dim>> got;
     for (const auto& nb : found.neighbours[i]) got[nb.id] = nb.shift;
     EXPECT_EQ(got.size(), found.neighbours[i].size());
-    ASSERT_EQ(got.size(), expected[i].size()) << "particle id " << c.id[i] << " at " << c.position[i].transpose();
+    ASSERT_EQ(got.size(), expected[i].size())
+        << "particle id " << c.id[i] << " at " << c.position[i].transpose();
     for (const auto& [id, shift] : expected[i]) {
       const auto it = got.find(id);
       ASSERT_NE(it, got.end()) << "missed pair " << c.id[i] << "-" << id;
-      EXPECT_EQ(it->second, shift) << "pair " << c.id[i] << "-" << id << " found through the wrong image";
+      EXPECT_EQ(it->second, shift)
+          << "pair " << c.id[i] << "-" << id << " found through the wrong image";
     }
     pairs += got.size();
   }
@@ -200,15 +207,18 @@ void checkCase(const Case<Dim>& c, double minCellSize, std::uint64_t seed) {
   std::vector<std::size_t> perm(c.position.size());
   std::iota(perm.begin(), perm.end(), 0);
   Random random{seed};
-  for (std::size_t k = perm.size() - 1; k > 0; --k) std::swap(perm[k], perm[random.next() % (k + 1)]);
+  for (std::size_t k = perm.size() - 1; k > 0; --k)
+    std::swap(perm[k], perm[random.next() % (k + 1)]);
   for (std::size_t k = 0; k < perm.size(); ++k) {
     shuffled.position[k] = c.position[perm[k]];
     shuffled.id[k] = c.id[perm[k]];
   }
   const auto again = cellListSearch(shuffled, minCellSize);
   for (std::size_t k = 0; k < perm.size(); ++k) {
-    EXPECT_EQ(again.candidates[k], found.candidates[perm[k]]) << "candidates of id " << shuffled.id[k];
-    EXPECT_EQ(again.neighbours[k], found.neighbours[perm[k]]) << "neighbours of id " << shuffled.id[k];
+    EXPECT_EQ(again.candidates[k], found.candidates[perm[k]])
+        << "candidates of id " << shuffled.id[k];
+    EXPECT_EQ(again.neighbours[k], found.neighbours[perm[k]])
+        << "neighbours of id " << shuffled.id[k];
   }
 }
 
@@ -284,7 +294,8 @@ TEST(CellList, ShortPeriodicAxisIsRefused) {
     CellList<2> cells(domain, 1.0);
     FAIL() << "a 2.5 long periodic axis with support 1 was accepted";
   } catch (const sph::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("at least three kernel supports"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at least three kernel supports"), std::string::npos)
+        << e.what();
   }
   domain.max = Vec<2>(3.0, 5.0);
   EXPECT_NO_THROW(CellList<2>(domain, 1.0));

@@ -36,12 +36,15 @@ std::string errorOf(const std::function<void()>& f) {
   return "";
 }
 
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE(std::string(text).find(part), npos) << "'" << (text) << "' does not contain '" << (part) << "'"
+#define EXPECT_CONTAINS(text, part)             \
+  EXPECT_NE(std::string(text).find(part), npos) \
+      << "'" << (text) << "' does not contain '" << (part) << "'"
 #define EXPECT_NOT_CONTAINS(text, part) \
   EXPECT_EQ(std::string(text).find(part), npos) << "'" << (text) << "' contains '" << (part) << "'"
 
-Dictionary controlDict(const std::string& text) { return Dictionary::parse(text, "system/controlDict"); }
+Dictionary controlDict(const std::string& text) {
+  return Dictionary::parse(text, "system/controlDict");
+}
 
 // ---------------------------------------------------------------------------------------------
 // Bounds
@@ -140,7 +143,8 @@ TEST(DictionaryParseTest, EmptyTextIsAnEmptyDictionary) {
 TEST(DictionaryParseTest, MalformedYamlNamesFileLineAndColumn) {
   EXPECT_EQ(errorOf([] { controlDict("endTime: 1\n  deltaT: 2\n"); }),
             "system/controlDict:2:9: malformed YAML: illegal map value");
-  const std::string unclosed = errorOf([] { controlDict("# header\nendTime: 1\ndeltaT: [1, 2\n"); });
+  const std::string unclosed =
+      errorOf([] { controlDict("# header\nendTime: 1\ndeltaT: [1, 2\n"); });
   EXPECT_EQ(unclosed.rfind("system/controlDict:", 0), 0u) << unclosed;
   EXPECT_CONTAINS(unclosed, ": malformed YAML: end of sequence flow not found");
   const std::string flowEnd = errorOf([] { controlDict("a: 1\nb: [1, 2]]\n"); });
@@ -221,7 +225,8 @@ class DictionaryReadTest : public ::testing::Test {
 };
 
 TEST_F(DictionaryReadTest, ReadsAFile) {
-  const auto path = write("system/controlDict", "# controlDict\nendTime: 2.5\nstartFrom: latestTime\n");
+  const auto path =
+      write("system/controlDict", "# controlDict\nendTime: 2.5\nstartFrom: latestTime\n");
   const Dictionary d = Dictionary::read(path);
   EXPECT_EQ(d.fileName(), path.string());
   EXPECT_EQ(d.scalar("endTime", Bounds::positive()), 2.5);
@@ -278,7 +283,8 @@ TEST(DictionaryScalarTest, ReadsNumbersInYamlSpellings) {
 }
 
 TEST(DictionaryScalarTest, OutOfRangeNamesFileLineKeyAndExpectation) {
-  const Dictionary d = controlDict("# controlDict\napplication: sphFoam\ndeltaT: 0.1\nendTime: -1\n");
+  const Dictionary d =
+      controlDict("# controlDict\napplication: sphFoam\ndeltaT: 0.1\nendTime: -1\n");
   EXPECT_EQ(errorOf([&] { d.scalar("endTime", Bounds::positive()); }),
             "system/controlDict:4: endTime: expected a number > 0, got '-1'");
   EXPECT_EQ(errorOf([&] { d.scalar("deltaT", Bounds::closed(0.2, 0.4)); }),
@@ -323,8 +329,8 @@ TEST(DictionaryScalarTest, WrongTypesAreRejected) {
 }
 
 TEST(DictionaryScalarTest, NonFiniteValuesAreRejected) {
-  const Dictionary d =
-      controlDict("a: .nan\nb: .inf\nc: -.inf\nd: .NaN\ne: +.Inf\nf: inf\ng: nan\nh: 1e999\ni: -1e999\n");
+  const Dictionary d = controlDict(
+      "a: .nan\nb: .inf\nc: -.inf\nd: .NaN\ne: +.Inf\nf: inf\ng: nan\nh: 1e999\ni: -1e999\n");
   EXPECT_EQ(errorOf([&] { d.scalar("a"); }),
             "system/controlDict:1: a: expected a number, got '.nan' (not a finite number)");
   EXPECT_EQ(errorOf([&] { d.scalar("b", Bounds::positive()); }),
@@ -356,7 +362,8 @@ TEST(DictionaryScalarTest, DefaultUsedOnlyWhenAbsent) {
 }
 
 TEST(DictionaryScalarTest, LongAndMultiLineValuesStayOnOneLine) {
-  const Dictionary d = controlDict("text: |\n  first\n  second\nlong: " + std::string(200, 'x') + "\n");
+  const Dictionary d =
+      controlDict("text: |\n  first\n  second\nlong: " + std::string(200, 'x') + "\n");
   EXPECT_EQ(errorOf([&] { d.scalar("text"); }),
             "system/controlDict:1: text: expected a number, got 'first\\nsecond\\n'");
   const std::string m = errorOf([&] { d.scalar("long"); });
@@ -379,7 +386,8 @@ TEST(DictionaryIntegerTest, ReadsIntegerValues) {
 }
 
 TEST(DictionaryIntegerTest, RejectsNonIntegers) {
-  const Dictionary d = controlDict("a: 1.5\nb: abc\nc: [1]\nd: .inf\ne: 99999999999999999999\nf:\n");
+  const Dictionary d =
+      controlDict("a: 1.5\nb: abc\nc: [1]\nd: .inf\ne: 99999999999999999999\nf:\n");
   EXPECT_EQ(errorOf([&] { d.integer("a", 1, 100); }),
             "system/controlDict:1: a: expected an integer in [1, 100], got '1.5'");
   EXPECT_EQ(errorOf([&] { d.integer("b", 1, 100); }),
@@ -389,7 +397,8 @@ TEST(DictionaryIntegerTest, RejectsNonIntegers) {
   EXPECT_EQ(errorOf([&] { d.integer("d", 1, 100); }),
             "system/controlDict:4: d: expected an integer in [1, 100], got '.inf'");
   EXPECT_EQ(errorOf([&] { d.integer("e", 1, std::numeric_limits<long>::max()); }),
-            "system/controlDict:5: e: expected an integer >= 1, got '99999999999999999999' (out of range)");
+            "system/controlDict:5: e: expected an integer >= 1, got '99999999999999999999' (out of "
+            "range)");
   EXPECT_EQ(errorOf([&] { d.integer("f", 1, 100); }),
             "system/controlDict:6: f: expected an integer in [1, 100], got an empty value");
 }
@@ -420,7 +429,8 @@ TEST(DictionaryIntegerTest, DefaultAndMissing) {
 // boolean()
 
 TEST(DictionaryBooleanTest, AcceptsYamlBooleanWords) {
-  const Dictionary d = controlDict("a: true\nb: false\nc: yes\nd: no\ne: on\nf: off\ng: True\nh: OFF\n");
+  const Dictionary d =
+      controlDict("a: true\nb: false\nc: yes\nd: no\ne: on\nf: off\ng: True\nh: OFF\n");
   EXPECT_TRUE(d.boolean("a"));
   EXPECT_FALSE(d.boolean("b"));
   EXPECT_TRUE(d.boolean("c"));
@@ -437,7 +447,8 @@ TEST(DictionaryBooleanTest, RejectsOtherValues) {
             "system/controlDict:1: a: expected true or false (or yes/no, on/off), got '1'");
   EXPECT_EQ(errorOf([&] { d.boolean("b", true); }),
             "system/controlDict:2: b: expected true or false (or yes/no, on/off), got 'maybe'");
-  EXPECT_CONTAINS(errorOf([&] { d.boolean("c"); }), "system/controlDict:3: c: expected true or false");
+  EXPECT_CONTAINS(errorOf([&] { d.boolean("c"); }),
+                  "system/controlDict:3: c: expected true or false");
   EXPECT_CONTAINS(errorOf([&] { d.boolean("d"); }), "got an empty value");
   EXPECT_EQ(errorOf([&] { d.boolean("e"); }), "system/controlDict:1: missing required key 'e'");
 }
@@ -464,23 +475,36 @@ TEST(DictionaryWordTest, AcceptsAllowedWords) {
 }
 
 TEST(DictionaryWordTest, BadWordListsChoicesAndSuggests) {
-  const Dictionary d = controlDict("endTime: 1\nstartFrom: lastTime\nformat: banana\ncase: LatestTime\n");
-  EXPECT_EQ(errorOf([&] { d.word("startFrom", {"startTime", "latestTime"}); }),
-            "system/controlDict:2: startFrom: expected one of startTime, latestTime, got 'lastTime'; "
-            "did you mean 'latestTime'?");
-  EXPECT_EQ(errorOf([&] { d.word("format", "ascii", {"ascii", "binary"}); }),
+  const Dictionary d =
+      controlDict("endTime: 1\nstartFrom: lastTime\nformat: banana\ncase: LatestTime\n");
+  EXPECT_EQ(
+      errorOf([&] {
+        d.word("startFrom", {"startTime", "latestTime"});
+      }),
+      "system/controlDict:2: startFrom: expected one of startTime, latestTime, got 'lastTime'; "
+      "did you mean 'latestTime'?");
+  EXPECT_EQ(errorOf([&] {
+              d.word("format", "ascii", {"ascii", "binary"});
+            }),
             "system/controlDict:3: format: expected one of ascii, binary, got 'banana'");
   // Words are case-sensitive, but the suggestion is not.
-  EXPECT_EQ(errorOf([&] { d.word("case", {"startTime", "latestTime"}); }),
+  EXPECT_EQ(errorOf([&] {
+              d.word("case", {"startTime", "latestTime"});
+            }),
             "system/controlDict:4: case: expected one of startTime, latestTime, got 'LatestTime'; "
             "did you mean 'latestTime'?");
 }
 
 TEST(DictionaryWordTest, NonScalarAndMissing) {
   const Dictionary d = controlDict("startFrom: [startTime]\nempty:\n");
-  EXPECT_EQ(errorOf([&] { d.word("startFrom", {"startTime", "latestTime"}); }),
-            "system/controlDict:1: startFrom: expected one of startTime, latestTime, got '[startTime]'");
-  EXPECT_EQ(errorOf([&] { d.word("empty", {"a", "b"}); }),
+  EXPECT_EQ(
+      errorOf([&] {
+        d.word("startFrom", {"startTime", "latestTime"});
+      }),
+      "system/controlDict:1: startFrom: expected one of startTime, latestTime, got '[startTime]'");
+  EXPECT_EQ(errorOf([&] {
+              d.word("empty", {"a", "b"});
+            }),
             "system/controlDict:2: empty: expected one of a, b, got an empty value");
   EXPECT_EQ(errorOf([&] { d.word("kernel", {"cubic"}); }),
             "system/controlDict:1: missing required key 'kernel'");
@@ -496,7 +520,8 @@ TEST(DictionaryWordListTest, ReadsAllowedWords) {
   EXPECT_EQ(d.wordList("open", faces), (std::vector<std::string>{"zMax", "xMin"}));
   EXPECT_TRUE(d.wordList("none", faces).empty());
   EXPECT_EQ(d.wordList("block", faces), (std::vector<std::string>{"xMax"}));
-  EXPECT_EQ(d.settings(), (std::vector<std::string>{"open: [zMax, xMin]", "none: []", "block: [xMax]"}));
+  EXPECT_EQ(d.settings(),
+            (std::vector<std::string>{"open: [zMax, xMin]", "none: []", "block: [xMax]"}));
 }
 
 TEST(DictionaryWordListTest, BadElementNamesIndexAndSuggests) {
@@ -523,26 +548,34 @@ TEST(DictionaryWordListTest, NotAListOrMissing) {
 // scalarList()
 
 TEST(DictionaryScalarListTest, ReadsListsOfAllowedLength) {
-  const Dictionary d = controlDict("g: [0, 0, -9.81]\nmin: [0.5, 1]\nblock:\n  - 1\n  - 2.5\n  - 3\n");
+  const Dictionary d =
+      controlDict("g: [0, 0, -9.81]\nmin: [0.5, 1]\nblock:\n  - 1\n  - 2.5\n  - 3\n");
   EXPECT_EQ(d.scalarList("g", {2, 3}), (std::vector<double>{0, 0, -9.81}));
   EXPECT_EQ(d.scalarList("min", {2, 3}, Bounds::nonNegative()), (std::vector<double>{0.5, 1}));
   EXPECT_EQ(d.scalarList("block", {3}), (std::vector<double>{1, 2.5, 3}));
-  EXPECT_EQ(d.settings(), (std::vector<std::string>{"g: [0, 0, -9.81]", "min: [0.5, 1]",
-                                                    "block: [1, 2.5, 3]"}));
+  EXPECT_EQ(d.settings(),
+            (std::vector<std::string>{"g: [0, 0, -9.81]", "min: [0.5, 1]", "block: [1, 2.5, 3]"}));
 }
 
 TEST(DictionaryScalarListTest, WrongLengthListsAllowedLengths) {
   const Dictionary d = controlDict("g: [1, 2, 3, 4]\nv: [1]\nempty: []\n");
-  EXPECT_EQ(errorOf([&] { d.scalarList("g", {2, 3}); }),
+  EXPECT_EQ(errorOf([&] {
+              d.scalarList("g", {2, 3});
+            }),
             "system/controlDict:1: g: expected a list of 2 or 3 numbers, got a list of length 4: "
             "'[1, 2, 3, 4]'");
-  EXPECT_EQ(errorOf([&] { d.scalarList("v", {3}, Bounds::positive()); }),
-            "system/controlDict:2: v: expected a list of 3 numbers > 0, got a list of length 1: '[1]'");
-  EXPECT_EQ(errorOf([&] { d.scalarList("empty", {1, 2, 3}); }),
-            "system/controlDict:3: empty: expected a list of 1, 2 or 3 numbers, got a list of length 0: "
-            "'[]'");
-  EXPECT_EQ(errorOf([&] { d.scalarList("empty", {1}); }),
-            "system/controlDict:3: empty: expected a list of 1 number, got a list of length 0: '[]'");
+  EXPECT_EQ(
+      errorOf([&] { d.scalarList("v", {3}, Bounds::positive()); }),
+      "system/controlDict:2: v: expected a list of 3 numbers > 0, got a list of length 1: '[1]'");
+  EXPECT_EQ(
+      errorOf([&] {
+        d.scalarList("empty", {1, 2, 3});
+      }),
+      "system/controlDict:3: empty: expected a list of 1, 2 or 3 numbers, got a list of length 0: "
+      "'[]'");
+  EXPECT_EQ(
+      errorOf([&] { d.scalarList("empty", {1}); }),
+      "system/controlDict:3: empty: expected a list of 1 number, got a list of length 0: '[]'");
 }
 
 TEST(DictionaryScalarListTest, AnyLengthWhenLengthsEmpty) {
@@ -575,9 +608,14 @@ TEST(DictionaryScalarListTest, BadElementNamesIndexAndLine) {
       "    size: [1, [2, 3]]\n"
       "    low: [1, -2]\n");
   const Dictionary block = top.subDict("fluidBlocks").subDict("reservoir");
-  EXPECT_EQ(errorOf([&] { block.scalarList("min", {2, 3}, Bounds::nonNegative()); }),
-            "system/controlDict:3: fluidBlocks.reservoir.min[1]: expected a number >= 0, got 'abc'");
-  EXPECT_EQ(errorOf([&] { block.scalarList("max", {2, 3}); }),
+  EXPECT_EQ(
+      errorOf([&] {
+        block.scalarList("min", {2, 3}, Bounds::nonNegative());
+      }),
+      "system/controlDict:3: fluidBlocks.reservoir.min[1]: expected a number >= 0, got 'abc'");
+  EXPECT_EQ(errorOf([&] {
+              block.scalarList("max", {2, 3});
+            }),
             "system/controlDict:7: fluidBlocks.reservoir.max[2]: expected a number, got '.nan' "
             "(not a finite number)");
   EXPECT_EQ(errorOf([&] { block.scalarList("size", {2}); }),
@@ -589,7 +627,8 @@ TEST(DictionaryScalarListTest, BadElementNamesIndexAndLine) {
 
 TEST(DictionaryScalarListTest, DefaultRecorded) {
   const Dictionary d = controlDict("other: 1\n");
-  EXPECT_EQ(d.scalarList("gravity", std::vector<double>{0, 0, -9.81}, {2, 3}), (std::vector<double>{0, 0, -9.81}));
+  EXPECT_EQ(d.scalarList("gravity", std::vector<double>{0, 0, -9.81}, {2, 3}),
+            (std::vector<double>{0, 0, -9.81}));
   EXPECT_EQ(d.settings(), (std::vector<std::string>{"gravity: [0, 0, -9.81] (default)"}));
   EXPECT_EQ(errorOf([&] { d.scalarList("origin", {3}); }),
             "system/controlDict:1: missing required key 'origin'");
@@ -609,8 +648,9 @@ TEST(DictionarySubDictTest, ScopesAreDotted) {
   EXPECT_EQ(v.scope(), "viscosity");
   EXPECT_EQ(v.fileName(), "constant/fluidProperties");
   EXPECT_EQ(v.keys(), (std::vector<std::string>{"model", "alpha"}));
-  EXPECT_EQ(errorOf([&] { v.scalar("alpha", Bounds::closed(0, 0.4)); }),
-            "constant/fluidProperties:4: viscosity.alpha: expected a number in [0, 0.4], got '0.5'");
+  EXPECT_EQ(
+      errorOf([&] { v.scalar("alpha", Bounds::closed(0, 0.4)); }),
+      "constant/fluidProperties:4: viscosity.alpha: expected a number in [0, 0.4], got '0.5'");
   EXPECT_EQ(errorOf([&] { v.scalar("beta"); }),
             "constant/fluidProperties:2: viscosity: missing required key 'beta'");
 }
@@ -634,24 +674,29 @@ TEST(DictionarySubDictTest, NamedCollections) {
     const auto max = block.scalarList("max", {2, 3});
     if (min[0] >= max[0]) {
       EXPECT_EQ(errorOf([&] { block.fail("max", "must be greater than min in every direction"); }),
-                "constant/geometry:7: fluidBlocks.column.max: must be greater than min in every direction");
+                "constant/geometry:7: fluidBlocks.column.max: must be greater than min in every "
+                "direction");
     }
   }
-  EXPECT_EQ(d.settings(), (std::vector<std::string>{
-                              "fluidBlocks.reservoir.min: [0, 0]", "fluidBlocks.reservoir.max: [1, 2]",
-                              "fluidBlocks.column.min: [2, 0]", "fluidBlocks.column.max: [1, 1]"}));
+  EXPECT_EQ(d.settings(),
+            (std::vector<std::string>{
+                "fluidBlocks.reservoir.min: [0, 0]", "fluidBlocks.reservoir.max: [1, 2]",
+                "fluidBlocks.column.min: [2, 0]", "fluidBlocks.column.max: [1, 1]"}));
 }
 
 TEST(DictionarySubDictTest, NotAMapIsAnError) {
   const Dictionary d = controlDict("a: 1\nviscosity: 5\nlist: [1, 2]\n");
   EXPECT_EQ(errorOf([&] { d.subDict("viscosity"); }),
-            "system/controlDict:2: viscosity: expected a dictionary (indented 'key: value' lines), got '5'");
+            "system/controlDict:2: viscosity: expected a dictionary (indented 'key: value' lines), "
+            "got '5'");
   EXPECT_EQ(errorOf([&] { d.optionalSubDict("list"); }),
-            "system/controlDict:3: list: expected a dictionary (indented 'key: value' lines), got '[1, 2]'");
+            "system/controlDict:3: list: expected a dictionary (indented 'key: value' lines), got "
+            "'[1, 2]'");
   EXPECT_EQ(errorOf([&] { d.subDict("missing"); }),
             "system/controlDict:1: missing required key 'missing'");
   EXPECT_EQ(errorOf([&] { d.subDict("viscosity").scalar("alpha"); }),
-            "system/controlDict:2: viscosity: expected a dictionary (indented 'key: value' lines), got '5'");
+            "system/controlDict:2: viscosity: expected a dictionary (indented 'key: value' lines), "
+            "got '5'");
 }
 
 TEST(DictionarySubDictTest, EmptyValueIsAnEmptyDictionary) {
@@ -701,22 +746,29 @@ TEST(DictionaryAllowOnlyTest, UnknownKeyWithSuggestion) {
   const Dictionary d = controlDict(
       "# controlDict\n\napplication: sphFoam\nstartFrom: startTime\nstartTime: 0\ndeltaT: 0.1\n"
       "endTme: 1\n");
-  EXPECT_EQ(errorOf([&] { d.allowOnly({"application", "startFrom", "startTime", "endTime", "deltaT"}); }),
+  EXPECT_EQ(errorOf([&] {
+              d.allowOnly({"application", "startFrom", "startTime", "endTime", "deltaT"});
+            }),
             "system/controlDict:7: unknown key 'endTme'; did you mean 'endTime'? allowed keys: "
             "application, startFrom, startTime, endTime, deltaT");
 }
 
 TEST(DictionaryAllowOnlyTest, UnknownKeyWithoutSuggestion) {
   const Dictionary d = controlDict("endTime: 1\nbanana: 2\n");
-  EXPECT_EQ(errorOf([&] { d.allowOnly({"endTime", "deltaT"}); }),
+  EXPECT_EQ(errorOf([&] {
+              d.allowOnly({"endTime", "deltaT"});
+            }),
             "system/controlDict:2: unknown key 'banana'; allowed keys: endTime, deltaT");
   EXPECT_EQ(errorOf([&] { d.allowOnly({}); }),
             "system/controlDict:1: unknown key 'endTime'; no keys are allowed here");
 }
 
 TEST(DictionaryAllowOnlyTest, InSubDictionaryNamesScope) {
-  const Dictionary d = Dictionary::parse("rho0: 1000\nviscosity:\n  alpa: 0.1\n", "constant/fluidProperties");
-  EXPECT_EQ(errorOf([&] { d.subDict("viscosity").allowOnly({"alpha", "beta"}); }),
+  const Dictionary d =
+      Dictionary::parse("rho0: 1000\nviscosity:\n  alpa: 0.1\n", "constant/fluidProperties");
+  EXPECT_EQ(errorOf([&] {
+              d.subDict("viscosity").allowOnly({"alpha", "beta"});
+            }),
             "constant/fluidProperties:3: viscosity: unknown key 'alpa'; did you mean 'alpha'? "
             "allowed keys: alpha, beta");
 }
@@ -729,14 +781,16 @@ TEST(DictionaryAllowOnlyTest, KnownKeysPass) {
 
 TEST(DictionaryAllowOnlyTest, FirstUnknownKeyInFileOrder) {
   const Dictionary d = controlDict("zz: 1\nendTime: 1\naa: 2\n");
-  EXPECT_CONTAINS(errorOf([&] { d.allowOnly({"endTime"}); }), "system/controlDict:1: unknown key 'zz'");
+  EXPECT_CONTAINS(errorOf([&] { d.allowOnly({"endTime"}); }),
+                  "system/controlDict:1: unknown key 'zz'");
 }
 
 // ---------------------------------------------------------------------------------------------
 // where() and fail()
 
 TEST(DictionaryWhereTest, LinesOfKeysAndDictionaries) {
-  const Dictionary d = controlDict("# header\n\nendTime: 1\ndeltaT:\n  0.1\nviscosity:\n  alpha: 1\n");
+  const Dictionary d =
+      controlDict("# header\n\nendTime: 1\ndeltaT:\n  0.1\nviscosity:\n  alpha: 1\n");
   EXPECT_EQ(d.where("endTime"), "system/controlDict:3");
   EXPECT_EQ(d.where("deltaT"), "system/controlDict:4");  // the key's line, not the value's
   EXPECT_EQ(d.where(), "system/controlDict:3");
@@ -781,8 +835,9 @@ TEST(DictionarySettingsTest, OrderOfFirstReadRecordedOnce) {
   d.subDict("viscosity").scalar("alpha", Bounds::nonNegative());
   d.integer("writeInterval", 10L, 1L, 1000L);
   d.integer("writeInterval", 20L, 1L, 1000L);  // already recorded: the first reading stands
-  EXPECT_EQ(d.settings(), (std::vector<std::string>{"endTime: 2", "deltaT: 0.1", "viscosity.alpha: 0.05",
-                                                    "writeInterval: 10 (default)"}));
+  EXPECT_EQ(d.settings(),
+            (std::vector<std::string>{"endTime: 2", "deltaT: 0.1", "viscosity.alpha: 0.05",
+                                      "writeInterval: 10 (default)"}));
 }
 
 TEST(DictionarySettingsTest, SharedBetweenDictionaryAndSubDictionaries) {

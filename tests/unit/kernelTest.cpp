@@ -23,8 +23,9 @@ using sph::WendlandC2;
 constexpr double pi = std::numbers::pi;
 
 // 5-point Gauss-Legendre rule on [-1, 1]: exact for polynomials of degree 9 or less.
-constexpr std::array<double, 5> glNode{0.0, -0.5384693101056830910363144, 0.5384693101056830910363144,
-                                       -0.9061798459386639927976269, 0.9061798459386639927976269};
+constexpr std::array<double, 5> glNode{0.0, -0.5384693101056830910363144,
+                                       0.5384693101056830910363144, -0.9061798459386639927976269,
+                                       0.9061798459386639927976269};
 constexpr std::array<double, 5> glWeight{0.5688888888888888888888889, 0.4786286704993664680412915,
                                          0.4786286704993664680412915, 0.2369268850561890875142640,
                                          0.2369268850561890875142640};
@@ -36,7 +37,8 @@ double integrate(F&& f, double a, double b, int n = 16) {
   double sum = 0.0;
   for (int p = 0; p < n; ++p) {
     const double mid = a + (p + 0.5) * width;
-    for (std::size_t k = 0; k < glNode.size(); ++k) sum += glWeight[k] * f(mid + 0.5 * width * glNode[k]);
+    for (std::size_t k = 0; k < glNode.size(); ++k)
+      sum += glWeight[k] * f(mid + 0.5 * width * glNode[k]);
   }
   return 0.5 * width * sum;
 }
@@ -69,7 +71,8 @@ struct DimOf<T<D>> {
 using Kernels = ::testing::Types<CubicSpline<2>, CubicSpline<3>, WendlandC2<2>, WendlandC2<3>>;
 TYPED_TEST_SUITE(KernelTest, Kernels);
 
-// The smoothing lengths exercised: a unit one, the reference scene's 1.3 * 0.005 m, and a large one.
+// The smoothing lengths exercised: a unit one, the reference scene's 1.3 * 0.005 m, and a large
+// one.
 constexpr std::array<double, 3> smoothingLengths{1.0, 0.0065, 7.3};
 
 // Plain uniform deviates in [0, 1) from a 64-bit generator (reproducible on every library).
@@ -116,7 +119,8 @@ TYPED_TEST(KernelTest, GradFactorMatchesFiniteDifferenceOfW) {
       const double r = q * h;
       const double dWdr = (kernel.W(r + d) - kernel.W(r - d)) / (2.0 * d);
       const double expected = dWdr / r;
-      EXPECT_NEAR(kernel.gradFactor(r), expected, 1e-6 * std::abs(expected)) << "h = " << h << ", q = " << q;
+      EXPECT_NEAR(kernel.gradFactor(r), expected, 1e-6 * std::abs(expected))
+          << "h = " << h << ", q = " << q;
       EXPECT_LT(kernel.gradFactor(r), 0.0) << "W must decrease with r, q = " << q;
     }
   }
@@ -129,8 +133,9 @@ TYPED_TEST(KernelTest, ValuesAtTheOrigin) {
   // Closed forms: cubic spline W(0) = norm, gradFactor(0) = -3 norm / h^2 (from W = norm (1 -
   // 1.5 q^2 + ...)); Wendland C2 W(0) = norm, gradFactor(0) = -5 norm / h^2 (from W'' at 0).
   const bool cubic = std::string(TypeParam::name) == "cubicSpline";
-  const double norm = cubic ? (Dim == 2 ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h))
-                            : (Dim == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h));
+  const double norm = cubic
+                          ? (Dim == 2 ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h))
+                          : (Dim == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h));
   EXPECT_NEAR(kernel.W(0.0), norm, 1e-14 * norm);
   const double g0 = (cubic ? -3.0 : -5.0) * norm / (h * h);
   EXPECT_NEAR(kernel.gradFactor(0.0), g0, 1e-14 * std::abs(g0));
@@ -206,13 +211,14 @@ TYPED_TEST(KernelTest, NonNegativeAndNonIncreasing) {
 // every evaluation point), with V_j = m_j / rho_j = dx^Dim and f(x) = a + b.x.
 template <int Dim>
 struct LatticeSums {
-  double shepard = 0.0;      // sum_j V_j W(x - x_j)
-  double interpolant = 0.0;  // sum_j V_j f_j W(x - x_j)
+  double shepard = 0.0;                  // sum_j V_j W(x - x_j)
+  double interpolant = 0.0;              // sum_j V_j f_j W(x - x_j)
   Vec<Dim> gradient = Vec<Dim>::Zero();  // sum_j V_j (f_j - f(x)) grad_x W(x - x_j)
 };
 
 template <typename K, int Dim>
-LatticeSums<Dim> latticeSums(const K& kernel, double dx, const Vec<Dim>& x, double a, const Vec<Dim>& b) {
+LatticeSums<Dim> latticeSums(const K& kernel, double dx, const Vec<Dim>& x, double a,
+                             const Vec<Dim>& b) {
   constexpr int n = 20;  // lattice indices 0..19 per axis; evaluation points sit near index 10
   const double volume = std::pow(dx, Dim);
   const double fx = a + b.dot(x);
@@ -237,8 +243,9 @@ LatticeSums<Dim> latticeSums(const K& kernel, double dx, const Vec<Dim>& x, doub
 // deep in the lattice's interior (offsets in units of dx from node 10).
 template <int Dim>
 std::vector<Vec<Dim>> evaluationPoints(double dx) {
-  const std::vector<std::array<double, 3>> offsets{
-      {0.0, 0.0, 0.0}, {0.5, 0.5, 0.5}, {0.5, 0.0, 0.0}, {0.3, 0.1, 0.7}, {0.9, 0.45, 0.2}, {0.25, 0.8, 0.6}};
+  const std::vector<std::array<double, 3>> offsets{{0.0, 0.0, 0.0},  {0.5, 0.5, 0.5},
+                                                   {0.5, 0.0, 0.0},  {0.3, 0.1, 0.7},
+                                                   {0.9, 0.45, 0.2}, {0.25, 0.8, 0.6}};
   std::vector<Vec<Dim>> points;
   for (const auto& o : offsets) {
     Vec<Dim> x;
@@ -285,12 +292,16 @@ TYPED_TEST(KernelTest, LatticeInterpolationOfLinearField) {
   // f = a + b.x with b.x ~ 0.1 a to 0.15 a over the evaluation points (x ~ 0.05).
   const double a = 1.0;
   Vec<Dim> b;
-  if constexpr (Dim == 2) b = Vec<Dim>(4.0, -2.0); else b = Vec<Dim>(4.0, -2.0, 1.0);
+  if constexpr (Dim == 2)
+    b = Vec<Dim>(4.0, -2.0);
+  else
+    b = Vec<Dim>(4.0, -2.0, 1.0);
   for (const auto& x : evaluationPoints<Dim>(dx)) {
     const auto s = latticeSums(kernel, dx, x, a, b);
     const double fx = a + b.dot(x);
     EXPECT_NEAR(s.shepard, 1.0, RawTolerance<TypeParam>::value) << "x = " << x.transpose();
-    EXPECT_NEAR(s.interpolant, fx, RawTolerance<TypeParam>::value * std::abs(fx)) << "x = " << x.transpose();
+    EXPECT_NEAR(s.interpolant, fx, RawTolerance<TypeParam>::value * std::abs(fx))
+        << "x = " << x.transpose();
     // Normalised by the Shepard sum, only the first moment sum V (x_j - x) W remains, which is
     // zero by symmetry at nodes and cell centres and small elsewhere (measured <= 7.4e-5 relative).
     EXPECT_NEAR(s.interpolant / s.shepard, fx, 1e-3 * std::abs(fx)) << "x = " << x.transpose();
@@ -315,7 +326,10 @@ TYPED_TEST(KernelTest, LatticeInterpolationImprovesWithWiderKernel) {
   const TypeParam kernel(h);
   const double a = 1.0;
   Vec<Dim> b;
-  if constexpr (Dim == 2) b = Vec<Dim>(4.0, -2.0); else b = Vec<Dim>(4.0, -2.0, 1.0);
+  if constexpr (Dim == 2)
+    b = Vec<Dim>(4.0, -2.0);
+  else
+    b = Vec<Dim>(4.0, -2.0, 1.0);
   for (const auto& x : evaluationPoints<Dim>(dx)) {
     const auto s = latticeSums(kernel, dx, x, a, b);
     const double fx = a + b.dot(x);

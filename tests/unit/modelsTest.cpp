@@ -16,11 +16,13 @@ using sph::Tait;
 
 constexpr double rel = 1e-12;
 
-#define EXPECT_REL(actual, expected) EXPECT_NEAR(actual, expected, rel * std::abs(expected))
+#define EXPECT_REL(actual, expected) EXPECT_NEAR(actual, expected, rel* std::abs(expected))
 
 // Water as in the reference scene: rho0 = 1000 kg/m^3, gamma = 7, c0 = 15.7697 m/s.
 //   c0^2 = 248.68343809,  B = c0^2 rho0 / gamma = 248683.43809 / 7 = 35526.20544142857142857...
-Tait water() { return Tait(1000.0, 7.0, 15.7697); }
+Tait water() {
+  return Tait(1000.0, 7.0, 15.7697);
+}
 
 TEST(Tait, Constants) {
   const Tait eos = water();
@@ -43,7 +45,8 @@ TEST(Tait, PressureByHand) {
 
 TEST(Tait, SoundSpeedByHand) {
   const Tait eos = water();
-  // c = c0 x^((gamma-1)/2) = c0 x^3; x = 1.01: x^3 = 1.030301, c = 15.7697 * 1.030301 = 16.2475376797.
+  // c = c0 x^((gamma-1)/2) = c0 x^3; x = 1.01: x^3 = 1.030301, c = 15.7697 * 1.030301
+  // = 16.2475376797.
   EXPECT_REL(eos.soundSpeed(1010.0), 16.2475376797);
   EXPECT_REL(eos.soundSpeed(1000.0), 15.7697);
   // c^2 = dP/drho: compare with a central difference of the pressure (relative error ~1e-9).
@@ -76,8 +79,9 @@ TEST(Tait, DensityInvertsPressure) {
 // round-off (the rule's error is ~ (width)^10).
 template <typename F>
 double integrate(F&& f, double a, double b, int n = 64) {
-  constexpr std::array<double, 5> node{0.0, -0.5384693101056830910363144, 0.5384693101056830910363144,
-                                       -0.9061798459386639927976269, 0.9061798459386639927976269};
+  constexpr std::array<double, 5> node{0.0, -0.5384693101056830910363144,
+                                       0.5384693101056830910363144, -0.9061798459386639927976269,
+                                       0.9061798459386639927976269};
   constexpr std::array<double, 5> weight{0.5688888888888888888888889, 0.4786286704993664680412915,
                                          0.4786286704993664680412915, 0.2369268850561890875142640,
                                          0.2369268850561890875142640};
@@ -128,7 +132,8 @@ TEST(ArtificialViscosity, Mu) {
   const ArtificialViscosity av(0.08, 0.0, h);
   EXPECT_REL(av.eta2, 4.225e-7);
   EXPECT_REL(av.mu(vDotX, r2), muExpected);
-  // mu is odd in v.x, and finite for coincident particles: mu(v.x, 0) = h v.x / eta^2 = 100 v.x / h.
+  // mu is odd in v.x, and finite for coincident particles: mu(v.x, 0) = h v.x / eta^2 = 100 v.x /
+  // h.
   EXPECT_REL(av.mu(-vDotX, r2), -muExpected);
   EXPECT_REL(av.mu(vDotX, 0.0), 100.0 * vDotX / h);
 }
@@ -142,7 +147,8 @@ TEST(ArtificialViscosity, PiAlphaOnly) {
 
 TEST(ArtificialViscosity, PiAlphaAndBeta) {
   const ArtificialViscosity av(0.08, 1.0, h);
-  // Pi = (-alpha cbar mu + beta mu^2) / rhobar = (0.16363457567115744 + 0.01634294089055160530) / 1005
+  // Pi = (-alpha cbar mu + beta mu^2) / rhobar = (0.16363457567115744 + 0.01634294089055160530) /
+  // 1005
   //    = 1.790821060315512881e-4 m^2/s^2.
   EXPECT_REL(av.pi(vDotX, r2, cMean, rhoMean), 1.790821060315512881e-4);
   // The beta term alone is mu^2 / rhobar.

@@ -389,18 +389,10 @@ TEST_F(ParticleFileTest, RandomDamageNeverCrashes) {
         // Mostly in the header, where VTK trusts what it reads.
         const std::size_t at = random() % (random() % 4 ? header : damaged.size());
         switch (random() % 4) {
-          case 0:
-            damaged[at] = static_cast<char>(random());
-            break;
-          case 1:
-            damaged.erase(at, 1 + random() % 8);
-            break;
-          case 2:
-            damaged.insert(at, 1, static_cast<char>(random()));
-            break;
-          default:
-            damaged.insert(at, std::to_string(random()));
-            break;
+          case 0: damaged[at] = static_cast<char>(random()); break;
+          case 1: damaged.erase(at, 1 + random() % 8); break;
+          case 2: damaged.insert(at, 1, static_cast<char>(random())); break;
+          default: damaged.insert(at, std::to_string(random())); break;
         }
       }
       try {

@@ -1,4 +1,4 @@
-foreach(app preProcess solvers/sphFoam)
+foreach(app preProcess solvers/sphFoam utilities/sphBench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
     add_subdirectory(${app})
   endif()

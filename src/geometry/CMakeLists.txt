@@ -1,2 +1,2 @@
-add_library(sphGeometry preProcessDict.cpp particleGenerator.cpp preProcessRun.cpp)
+add_library(sphGeometry preProcessDict.cpp particleGenerator.cpp initialParticles.cpp preProcessRun.cpp)
 target_link_libraries(sphGeometry PUBLIC sphModels sphIo sphCore)

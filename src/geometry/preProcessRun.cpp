@@ -8,8 +8,7 @@
 #include "core/dictionary.h"
 #include "core/errors.h"
 #include "core/log.h"
-#include "geometry/particleGenerator.h"
-#include "geometry/preProcessDict.h"
+#include "geometry/initialParticles.h"
 #include "io/timeDirectories.h"
 #include "models/fluidProperties.h"
 
@@ -40,39 +39,15 @@ void writeInitialState(const fs::path& caseDir, const io::ParticleFileData& data
 }
 
 int preProcess(const fs::path& caseDir) {
-  const Dictionary dict = Dictionary::read(caseDir / "system" / "preProcessDict");
-  const geometry::Geometry geometry = geometry::readPreProcessDict(dict);
-  geometry::checkBlocksAgainstWalls(geometry, dict.fileName());
-  const double H = geometry::referenceDepth(geometry);
-  const std::string noFluid = fmt::format(
-      "{}: fluidBlocks: no fluid particle was made (blocks thinner than one spacing dx or "
-      "covered by walls)",
-      dict.fileName());
-  if (!(H > 0.0)) throw InputError(noFluid);
-  const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
-  const FluidProperties fluid = readFluidProperties(fluidDict, H, geometry.dimension);
-  // The hydrostatic start measures depth along z, with the vertical part of gravity.
-  if (!(fluid.g[2] < 0.0)) {
-    throw InputError(
-        fmt::format("{}: g: the hydrostatic start needs gravity pointing down "
-                    "(negative z component), got [{}, {}, {}]",
-                    fluidDict.fileName(), fluid.g[0], fluid.g[1], fluid.g[2]));
-  }
-  if (fluid.g[0] != 0.0 || fluid.g[1] != 0.0) {
-    log::warning("g has horizontal components: the hydrostatic start uses only g_z = {}",
-                 fluid.g[2]);
-  }
-  log::settings(dict.fileName(), dict.settings());
-  log::settings(fluidDict.fileName(), fluidDict.settings());
+  const geometry::InitialParticles made = geometry::initialParticles(caseDir);
+  const geometry::Geometry& geometry = made.geometry;
+  const FluidProperties& fluid = made.fluid;
+  const geometry::GenerationReport& report = made.report;
+  const io::ParticleFileData& data = made.particles;
+  for (const auto& [file, lines] : made.settings) log::settings(file, lines);
+  for (const auto& w : made.warnings) log::warning("{}", w);
   log::info("Speed of sound c0 = {:.6g} m/s ({}), B = {:.6g} Pa\n", fluid.c0, fluid.c0Origin,
             fluid.equationOfState().B);
-
-  geometry::GenerationReport report;
-  io::ParticleFileData data =
-      geometry::generateParticles(geometry, fluid.equationOfState(), -fluid.g[2], report);
-  if (std::count(data.kind.begin(), data.kind.end(), std::uint8_t{0}) == 0) {
-    throw InputError(noFluid);
-  }
 
   for (const auto& block : report.blocks) {
     for (const auto& note : block.adjustments) log::info("Fluid block '{}': {}", block.name, note);

@@ -1,2 +1,3 @@
-add_library(sphSolver runControl.cpp caseState.cpp sphFoamRun.cpp)
-target_link_libraries(sphSolver PUBLIC sphIntegrators sphModels sphIo sphCore OpenMP::OpenMP_CXX)
+add_library(sphSolver runControl.cpp caseState.cpp sphFoamRun.cpp benchmark.cpp)
+target_link_libraries(sphSolver PUBLIC sphIntegrators sphModels sphGeometry sphPostProcess sphIo sphCore
+  OpenMP::OpenMP_CXX)

@@ -9,8 +9,11 @@
 
 #include <fmt/format.h>
 
+#include "core/dictionary.h"
 #include "core/domain.h"
+#include "core/log.h"
 #include "integrators/predictorCorrector.h"
+#include "io/particleFile.h"
 #include "integrators/timeStep.h"
 #include "models/fluidProperties.h"
 #include "models/interaction.h"
@@ -31,6 +34,33 @@ struct SimulationSetup {
   double dx = 0.0;
   BoundaryKinematics<Dim> boundaries;
 };
+
+// The setup of a run from its particles (domain, bodies) and the dictionaries read; the motion
+// dictionary may be absent (then moving bodies stay put, with a warning).
+template <int Dim>
+SimulationSetup<Dim> makeSimulationSetup(const io::ParticleFileData& particles,
+                                         const ModelSettings& models, const FluidProperties& fluid,
+                                         const Dictionary* motionDict) {
+  SimulationSetup<Dim> setup;
+  setup.models = models;
+  setup.fluid = fluid;
+  setup.dx = particles.dx;
+  setup.domain.min = fromXyz<Dim>(particles.domainMin);
+  setup.domain.max = fromXyz<Dim>(particles.domainMax);
+  std::vector<bool> bodyMoves(particles.bodyNames.size(), false);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const auto b = static_cast<std::size_t>(particles.body[i]);
+    if (particles.kind[i] == static_cast<std::uint8_t>(Kind::movingBoundary) && b < bodyMoves.size()) {
+      bodyMoves[b] = true;
+    }
+  }
+  if (motionDict) {
+    setup.boundaries.motions = readMotions<Dim>(*motionDict, particles.bodyNames, bodyMoves);
+  } else if (std::find(bodyMoves.begin(), bodyMoves.end(), true) != bodyMoves.end()) {
+    log::warning("no constant/motionProperties: moving bodies stay put");
+  }
+  return setup;
+}
 
 template <int Dim>
 class Simulation {
@@ -139,6 +169,22 @@ class Simulation {
   }
 
   const ParticleSet<Dim>& particles() const { return particles_; }
+  const NeighbourList<Dim>& neighbourList() const { return neighbours_; }
+
+  // Interacting pairs (within the support) per particle at the current positions, counting
+  // each pair from both sides, as the loop visits them.
+  double neighboursPerParticle() const {
+    const double support2 = 4.0 * h_ * h_;
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      for (const std::uint32_t* e = neighbours_.begin(i); e != neighbours_.end(i); ++e) {
+        const std::uint32_t j = NeighbourList<Dim>::index(*e);
+        const Vec<Dim> xij = particles_.position[i] - (particles_.position[j] + neighbours_.shift(*e));
+        if (xij.squaredNorm() < support2) ++pairs;
+      }
+    }
+    return particles_.size() ? static_cast<double>(pairs) / static_cast<double>(particles_.size()) : 0.0;
+  }
   // The state before the last step, with the rest of the particle data of now.
   ParticleSet<Dim> previousState() const {
     ParticleSet<Dim> p = particles_;

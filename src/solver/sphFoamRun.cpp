@@ -114,25 +114,10 @@ template <int Dim>
 class TimeLoop {
  public:
   explicit TimeLoop(CaseInput in) : in_(std::move(in)) {
-    SimulationSetup<Dim> setup;
-    setup.models = in_.models;
-    setup.fluid = in_.fluid;
-    setup.dx = in_.start.dx;
-    setup.domain.min = fromXyz<Dim>(in_.start.domainMin);
-    setup.domain.max = fromXyz<Dim>(in_.start.domainMax);
+    SimulationSetup<Dim> setup = makeSimulationSetup<Dim>(
+        in_.start, in_.models, in_.fluid, in_.motionDict ? &*in_.motionDict : nullptr);
+    if (in_.motionDict) log::settings(in_.motionDict->fileName(), in_.motionDict->settings());
     ParticleSet<Dim> particles = io::toParticleSet<Dim>(in_.start);
-
-    std::vector<bool> bodyMoves(in_.start.bodyNames.size(), false);
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      const auto b = static_cast<std::size_t>(particles.body[i]);
-      if (particles.kind[i] == Kind::movingBoundary && b < bodyMoves.size()) bodyMoves[b] = true;
-    }
-    if (in_.motionDict) {
-      setup.boundaries.motions = readMotions<Dim>(*in_.motionDict, in_.start.bodyNames, bodyMoves);
-      log::settings(in_.motionDict->fileName(), in_.motionDict->settings());
-    } else if (std::find(bodyMoves.begin(), bodyMoves.end(), true) != bodyMoves.end()) {
-      log::warning("no constant/motionProperties: moving bodies stay put");
-    }
 
     metadata_ = in_.start;  // keeps the field data; particle arrays are refilled at each write
     lastWrittenTime_ = in_.startTime.value;

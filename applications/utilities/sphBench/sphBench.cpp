@@ -1,0 +1,146 @@
+// sphBench: throughput of the solver's real code path on the reference scenes, with the cost of
+// each optional model and the bore position it buys (see sph::bench and README.md).
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "core/arguments.h"
+#include "core/errors.h"
+#include "io/timeDirectories.h"
+#include "solver/benchmark.h"
+
+namespace fs = std::filesystem;
+using sph::bench::BenchCase;
+using sph::bench::BenchResult;
+
+namespace {
+
+std::vector<BenchCase> benchCases(bool quick, const fs::path& root) {
+  const fs::path wetBed = root / "tutorials" / "wetDamBreak";
+  const fs::path still = root / "tutorials" / "stillWater";
+  const fs::path block = root / "etc" / "benchmarkCases" / "waterBlock3D";
+  std::vector<BenchCase> cases;
+  auto add = [&](std::string scene, const fs::path& dir, double dx, int warmup, int steps) {
+    BenchCase c;
+    c.scene = scene;
+    c.caseDir = dir;
+    c.dx = dx;
+    c.warmupSteps = warmup;
+    c.steps = steps;
+    c.name = fmt::format("{} dx={}", scene, dx);
+    cases.push_back(c);
+    return &cases.back();
+  };
+  if (quick) {
+    add("wetBed", wetBed, 0.005, 20, 50)->boreTime = 0.05;
+    add("stillWater", still, 0.01, 20, 50);
+    add("block3D", block, 0.02, 5, 10);
+  } else {
+    for (double dx : {0.005, 0.0025, 0.00125}) add("wetBed", wetBed, dx, 100, 500)->boreTime = 0.3;
+    for (double dx : {0.005, 0.0025, 0.00125}) add("stillWater", still, dx, 100, 500);
+    add("block3D", block, 0.007, 10, 50);    // about 100k particles
+    add("block3D", block, 0.0042, 5, 20);    // about 400k particles
+  }
+  // The cost of each optional model, on and off, and the thread scaling, on the wet bed.
+  const double dx = quick ? 0.005 : 0.0025;
+  const int steps = quick ? 50 : 500, warmup = quick ? 20 : 100;
+  auto toggle = [&](const std::string& variant, auto set) {
+    BenchCase* c = add("wetBed", wetBed, dx, warmup, steps);
+    c->variant = variant;
+    set(*c);
+  };
+  toggle("shepard on", [](BenchCase& c) { c.shepard = true; });
+  toggle("xsph off", [](BenchCase& c) { c.xsph = false; });
+  toggle("viscosity off", [](BenchCase& c) { c.artificialViscosity = false; });
+  toggle("1 thread", [](BenchCase& c) { c.threads = 1; });
+  return cases;
+}
+
+std::string fmtOr(double v, const char* format, double missing = -1.0) {
+  return v == missing ? std::string("-") : fmt::format(fmt::runtime(format), v);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const sph::Arguments args(
+        argc, argv, "sphBench",
+        "Benchmarks the solver on the wet-bed dam break, the still-water tank and a 3D block of "
+        "water: particle-steps per second, memory, the cost of each optional model, and the bore "
+        "position at t = 0.3 s at each resolution. Writes results.csv and results.md.",
+        {{"quick", "", "a short run of every code path (seconds; what CI runs)"},
+         {"output", "DIR", "where to write results.csv and results.md (default: sphBench)"},
+         {"root", "DIR", "the sphFoam source tree with tutorials/ (default: this build's)"}});
+    if (args.helpRequested()) {
+      fmt::print("{}", args.usage());
+      return 0;
+    }
+    const bool quick = args.found("quick");
+    const fs::path root = args.found("root") ? fs::path(args.value("root")) : fs::path(SPH_SOURCE_DIR);
+    const fs::path output = args.found("output") ? fs::path(args.value("output")) : fs::path("sphBench");
+    fmt::print("sphBench ({} build{})\n\n", SPH_BUILD_TYPE, quick ? ", --quick" : "");
+
+    const auto cases = benchCases(quick, root);
+    std::vector<BenchResult> results;
+    const std::string header = fmt::format(
+        "{:<22} {:<14} {:>9} {:>7} {:>6} {:>8} {:>12} {:>9} {:>9} {:>8} {:>7} {:>8} {:>9}", "case",
+        "models", "particles", "nbrs", "steps", "wall s", "p-steps/s", "ns/p-step", "peak MiB",
+        "B/part", "threads", "bore m", "bore wall");
+    fmt::print("{}\n", header);
+    bool failed = false;
+    for (const BenchCase& c : cases) {
+      const BenchResult r = sph::bench::runCaseIsolated(c);
+      results.push_back(r);
+      if (!r.error.empty()) {
+        fmt::print("{:<22} {:<14} failed: {}\n", c.name, c.variant, r.error);
+        failed = true;
+        continue;
+      }
+      fmt::print("{:<22} {:<14} {:>9} {:>7.1f} {:>6} {:>8.3f} {:>12.4g} {:>9.1f} {:>9.1f} {:>8.0f} {:>7} {:>8} {:>9}\n",
+                 c.name, c.variant, r.particles, r.neighboursPerParticle, r.steps, r.wallSeconds,
+                 r.particleStepsPerSecond, r.nanosecondsPerParticleStep, r.peakMemoryMiB,
+                 r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"),
+                 r.bore < 0 ? std::string("-") : fmt::format("{:.1f}", r.boreWallSeconds));
+      std::fflush(stdout);
+    }
+
+    fs::create_directories(output);
+    std::string csv =
+        "case,scene,dx,models,particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,"
+        "ns_per_particle_step,peak_MiB,bytes_per_particle,threads,build,neighbour_list_builds,"
+        "bore_m,bore_time_s,bore_wall_s\n";
+    std::string md = fmt::format(
+        "# sphBench results ({} build, {} evaluations per step)\n\n"
+        "| case | models | particles | neighbours | steps | wall s | particle-steps/s | ns/particle-step "
+        "| peak MiB | bytes/particle | threads | bore at {} s (m) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        SPH_BUILD_TYPE, 2, quick ? 0.05 : 0.3);
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const BenchCase& c = cases[k];
+      const BenchResult& r = results[k];
+      if (!r.error.empty()) continue;
+      csv += fmt::format("{},{},{},{},{},{:.2f},{},{:.4f},{:.6g},{:.2f},{:.1f},{:.0f},{},{},{},{},{},{:.2f}\n",
+                         c.name, c.scene, c.dx, c.variant, r.particles, r.neighboursPerParticle,
+                         r.steps, r.wallSeconds, r.particleStepsPerSecond,
+                         r.nanosecondsPerParticleStep, r.peakMemoryMiB, r.bytesPerParticle,
+                         r.threads, SPH_BUILD_TYPE, r.neighbourListBuilds,
+                         r.bore < 0 ? std::string() : fmt::format("{:.5f}", r.bore), c.boreTime,
+                         r.boreWallSeconds);
+      md += fmt::format("| {} | {} | {} | {:.1f} | {} | {:.3f} | {:.3g} M | {:.0f} | {:.0f} | {:.0f} | {} | {} |\n",
+                        c.name, c.variant, r.particles, r.neighboursPerParticle, r.steps,
+                        r.wallSeconds, r.particleStepsPerSecond / 1e6, r.nanosecondsPerParticleStep,
+                        r.peakMemoryMiB, r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"));
+    }
+    sph::io::writeFileAtomically(output / "results.csv", csv);
+    sph::io::writeFileAtomically(output / "results.md", md);
+    fmt::print("\nWrote {} and {}\n", (output / "results.csv").string(), (output / "results.md").string());
+    return failed ? 1 : 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sphBench: error: {}\n", e.what());
+    return 1;
+  }
+}

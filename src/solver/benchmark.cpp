@@ -1,0 +1,167 @@
+#include "solver/benchmark.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <omp.h>
+
+#include <fmt/format.h>
+
+#include "core/dictionary.h"
+#include "geometry/initialParticles.h"
+#include "io/particleConversion.h"
+#include "models/modelSettings.h"
+#include "postProcess/frontTracking.h"
+#include "solver/runControl.h"
+#include "solver/simulation.h"
+
+namespace fs = std::filesystem;
+
+namespace sph::bench {
+
+namespace {
+
+double residentMiB() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) /
+         (1024.0 * 1024.0);
+}
+
+double peakMiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// The solver's step as sphFoam takes it (CFL time step), without writing.
+template <int Dim>
+void advanceSteps(Simulation<Dim>& sim, const RunControl& rc, long steps) {
+  for (long s = 0; s < steps; ++s) {
+    sim.advance(std::min(sim.evaluate().stable(rc.cflNumber), rc.maxDeltaT));
+  }
+}
+
+template <int Dim>
+void advanceTo(Simulation<Dim>& sim, const RunControl& rc, double endTime) {
+  while (sim.time() < endTime * (1.0 - 1e-14)) {
+    const double dt = std::min(sim.evaluate().stable(rc.cflNumber), rc.maxDeltaT);
+    const double remaining = endTime - sim.time();
+    sim.advance(std::min(dt, remaining));
+    if (dt >= remaining) sim.setTime(endTime);
+  }
+}
+
+template <int Dim>
+BenchResult measure(const BenchCase& c, const geometry::InitialParticles& made,
+                    const ModelSettings& models, const Dictionary* motion, const RunControl& rc) {
+  BenchResult r;
+  const double baseline = residentMiB();
+  const auto makeSimulation = [&] {
+    return Simulation<Dim>(makeSimulationSetup<Dim>(made.particles, models, made.fluid, motion),
+                           io::toParticleSet<Dim>(made.particles), 0.0, 0);
+  };
+  {
+    Simulation<Dim> sim = makeSimulation();
+    advanceSteps(sim, rc, c.warmupSteps);
+    const long buildsBefore = sim.neighbourList().builds();
+    const auto start = std::chrono::steady_clock::now();
+    advanceSteps(sim, rc, c.steps);
+    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.neighbourListBuilds = sim.neighbourList().builds() - buildsBefore;
+    r.particles = sim.particles().size();
+    r.steps = c.steps;
+    r.neighboursPerParticle = sim.neighboursPerParticle();
+  }
+  const double particleSteps = static_cast<double>(r.particles) * static_cast<double>(r.steps);
+  r.particleStepsPerSecond = r.wallSeconds > 0 ? particleSteps / r.wallSeconds : 0.0;
+  r.nanosecondsPerParticleStep = particleSteps > 0 ? r.wallSeconds / particleSteps * 1e9 : 0.0;
+  r.peakMemoryMiB = peakMiB();
+  r.bytesPerParticle = (r.peakMemoryMiB - baseline) * 1024.0 * 1024.0 / static_cast<double>(r.particles);
+  r.threads = omp_get_max_threads();
+
+  if (c.boreTime > 0.0) {
+    Simulation<Dim> sim = makeSimulation();
+    const auto start = std::chrono::steady_clock::now();
+    advanceTo(sim, rc, c.boreTime);
+    r.boreWallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    io::ParticleFileData state = made.particles;
+    const Tait& eos = sim.equationOfState();
+    io::fillParticleData(sim.particles(), [&](double rho) { return eos.pressure(rho); }, state);
+    postProcess::FrontSettings fs;
+    fs.bedLevel = state.bedLevel;
+    fs.threshold = 0.04;
+    r.bore = postProcess::trackFront(state, fs).bore;
+  }
+  return r;
+}
+
+}  // namespace
+
+BenchResult runCase(const BenchCase& c) {
+  try {
+    if (c.threads > 0) omp_set_num_threads(c.threads);
+    const geometry::InitialParticles made = geometry::initialParticles(c.caseDir, c.dx);
+    ModelSettings models = readModelSettings(Dictionary::read(c.caseDir / "system" / "sphSchemes"));
+    if (c.shepard) models.shepard = *c.shepard;
+    if (c.xsph) models.xsph = *c.xsph ? XsphMode::fluid : XsphMode::off;
+    if (c.artificialViscosity) models.artificialViscosity = *c.artificialViscosity;
+    const RunControl rc = readRunControl(Dictionary::read(c.caseDir / "system" / "controlDict"));
+    const fs::path motionFile = c.caseDir / "constant" / "motionProperties";
+    std::optional<Dictionary> motion;
+    if (fs::exists(motionFile)) motion = Dictionary::read(motionFile);
+    const Dictionary* m = motion ? &*motion : nullptr;
+    return made.geometry.dimension == 2 ? measure<2>(c, made, models, m, rc)
+                                        : measure<3>(c, made, models, m, rc);
+  } catch (const std::exception& e) {
+    BenchResult r;
+    r.error = e.what();
+    return r;
+  }
+}
+
+BenchResult runCaseIsolated(const BenchCase& c) {
+  int fds[2];
+  if (pipe(fds) != 0) return runCase(c);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    const BenchResult r = runCase(c);
+    // Plain numbers through the pipe; the error text last.
+    const std::string text = fmt::format(
+        "{} {:.17g} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {} {:.17g} {:.17g}\n{}", r.particles,
+        r.neighboursPerParticle, r.steps, r.wallSeconds, r.particleStepsPerSecond,
+        r.nanosecondsPerParticleStep, r.peakMemoryMiB, r.bytesPerParticle, r.threads,
+        r.neighbourListBuilds, r.bore, r.boreWallSeconds, r.error);
+    const ssize_t written = write(fds[1], text.data(), text.size());
+    _exit(written == static_cast<ssize_t>(text.size()) ? 0 : 1);
+  }
+  close(fds[1]);
+  std::string text;
+  char buffer[4096];
+  for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BenchResult r;
+  std::istringstream in(text);
+  if (!(in >> r.particles >> r.neighboursPerParticle >> r.steps >> r.wallSeconds >>
+        r.particleStepsPerSecond >> r.nanosecondsPerParticleStep >> r.peakMemoryMiB >>
+        r.bytesPerParticle >> r.threads >> r.neighbourListBuilds >> r.bore >> r.boreWallSeconds)) {
+    r.error = fmt::format("the benchmark process failed (status {})", status);
+    return r;
+  }
+  std::getline(in, r.error);  // rest of the number line
+  std::getline(in, r.error, '\0');
+  return r;
+}
+
+}  // namespace sph::bench

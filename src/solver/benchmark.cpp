@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <omp.h>
@@ -72,11 +73,17 @@ BenchResult measure(const BenchCase& c, const geometry::InitialParticles& made,
   {
     Simulation<Dim> sim = makeSimulation();
     advanceSteps(sim, rc, c.warmupSteps);
+    // The fastest of a few blocks of steps: the other programs of a shared machine only ever
+    // slow a block down, so the minimum is the repeatable figure.
     const long buildsBefore = sim.neighbourList().builds();
-    const auto start = std::chrono::steady_clock::now();
-    advanceSteps(sim, rc, c.steps);
-    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.neighbourListBuilds = sim.neighbourList().builds() - buildsBefore;
+    r.wallSeconds = std::numeric_limits<double>::infinity();
+    for (int block = 0; block < c.repeats; ++block) {
+      const auto start = std::chrono::steady_clock::now();
+      advanceSteps(sim, rc, c.steps);
+      r.wallSeconds = std::min(
+          r.wallSeconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    r.neighbourListBuilds = (sim.neighbourList().builds() - buildsBefore) / c.repeats;
     r.particles = sim.particles().size();
     r.steps = c.steps;
     r.neighboursPerParticle = sim.neighboursPerParticle();

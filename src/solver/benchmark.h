@@ -14,7 +14,8 @@ struct BenchCase {
   std::filesystem::path caseDir; // dictionaries to build it from
   double dx = 0.0;
   int warmupSteps = 100;
-  int steps = 500;
+  int steps = 500;                // per timed block
+  int repeats = 3;                // timed blocks after each other; the fastest counts
   // Model toggles (unset: as the case's sphSchemes says).
   std::optional<bool> shepard, xsph, artificialViscosity;
   std::string variant = "seed";  // label of the model setting
@@ -25,7 +26,7 @@ struct BenchCase {
 struct BenchResult {
   std::size_t particles = 0;
   double neighboursPerParticle = 0.0;
-  long steps = 0;
+  long steps = 0;                 // of the fastest block
   double wallSeconds = 0.0;
   double particleStepsPerSecond = 0.0;
   double nanosecondsPerParticleStep = 0.0;

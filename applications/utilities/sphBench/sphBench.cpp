@@ -31,6 +31,7 @@ std::vector<BenchCase> benchCases(bool quick, const fs::path& root) {
     c.warmupSteps = warmup;
     c.steps = steps;
     c.name = fmt::format("{} dx={}", scene, dx);
+    if (quick) c.repeats = 1;
     cases.push_back(c);
     return &cases.back();
   };

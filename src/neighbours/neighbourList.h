@@ -61,6 +61,13 @@ class NeighbourList {
     return moved;
   }
 
+  // The memory order that puts neighbours close together: by cell, ties by id.
+  const std::vector<std::uint32_t>& cellOrder(const std::vector<Vec<Dim>>& x,
+                                              const std::vector<std::int64_t>& id) {
+    cells_.build(x, id);
+    return cells_.sortedParticles();
+  }
+
   // Rebuilds the lists at positions x.
   void build(const std::vector<Vec<Dim>>& x, const std::vector<std::int64_t>& id,
              const std::vector<Kind>& kind) {

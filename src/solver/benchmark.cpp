@@ -119,7 +119,7 @@ BenchResult runCase(const BenchCase& c) {
     const geometry::InitialParticles made = geometry::initialParticles(c.caseDir, c.dx);
     ModelSettings models = readModelSettings(Dictionary::read(c.caseDir / "system" / "sphSchemes"));
     if (c.shepard) models.shepard = *c.shepard;
-    if (c.xsph) models.xsph = *c.xsph ? XsphMode::fluid : XsphMode::off;
+    if (c.xsph && !*c.xsph) models.xsph = XsphMode::off;
     if (c.artificialViscosity) models.artificialViscosity = *c.artificialViscosity;
     const RunControl rc = readRunControl(Dictionary::read(c.caseDir / "system" / "controlDict"));
     const fs::path motionFile = c.caseDir / "constant" / "motionProperties";

@@ -16,7 +16,7 @@ struct BenchCase {
   int warmupSteps = 100;
   int steps = 500;                // per timed block
   int repeats = 3;                // timed blocks after each other; the fastest counts
-  // Model toggles (unset: as the case's sphSchemes says).
+  // Model toggles (unset: as the case's sphSchemes says; xsph can only be switched off).
   std::optional<bool> shepard, xsph, artificialViscosity;
   std::string variant = "seed";  // label of the model setting
   double boreTime = 0.0;         // > 0: also run to this time and report the bore position

@@ -213,9 +213,7 @@ class Simulation {
   // Memory in cell order (neighbours close in memory), then fresh lists. Results do not
   // depend on when this happens: sums run in neighbour-id order.
   void reorderAndRebuild() {
-    CellList<Dim>& cells = orderCells_;
-    cells.build(particles_.position, particles_.id);
-    particles_.reorder(cells.sortedParticles());
+    particles_.reorder(neighbours_.cellOrder(particles_.position, particles_.id));
     neighbours_.build(particles_.position, particles_.id, particles_.kind);
   }
 
@@ -232,7 +230,6 @@ class Simulation {
   Tait eos_;
   double h_;
   NeighbourList<Dim> neighbours_;
-  CellList<Dim> orderCells_{setup_.domain, 2.0 * h_};
   RatesFunction<Dim> rates_;
   ShepardFunction<Dim> shepard_;
   Integrator integrator_;

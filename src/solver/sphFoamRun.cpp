@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <optional>
 
@@ -186,6 +187,7 @@ class TimeLoop {
         }
       }
     }
+    finishWriting();
 
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -269,19 +271,33 @@ class TimeLoop {
       log::warning("time {} needs more than {} digits: timePrecision raised to {}", time.value,
                    writeSettings_.timePrecision - 1, writeSettings_.timePrecision);
     }
-    const std::string name = writeTimeDirectory(in_.caseDir, metadata_, time, writeSettings_);
+    const std::string name = io::timeName(time.value, writeSettings_.timePrecision);
     writtenValues_[name] = time.value;
     lastWrittenTime_ = time.value;
-    purge(name);
+    // The directory is written in the background while the solver goes on: most of a write
+    // is waiting for fsync. One write at a time, so directories appear in time order.
+    finishWriting();
+    pendingWrite_ = std::async(std::launch::async, [this, data = metadata_, time, name,
+                                                    settings = writeSettings_,
+                                                    keep = in_.control.purgeWrite] {
+      writeTimeDirectory(in_.caseDir, data, time, settings);
+      purge(name, keep);
+    });
+  }
+
+  // Waits for the write in flight; its error, if any, surfaces here.
+  void finishWriting() {
+    if (pendingWrite_.valid()) pendingWrite_.get();
   }
 
   // purgeWrite N keeps only the N latest time directories written by this run.
-  void purge(const std::string& name) {
-    if (in_.control.purgeWrite <= 0) return;
+  // Runs on the writer thread (one write at a time), so written_ is its own.
+  void purge(const std::string& name, int keep) {
+    if (keep <= 0) return;
     std::erase(written_, name);  // rewritten: it is the newest again, not a second entry
     written_.push_back(name);
     bool removed = false;
-    while (static_cast<int>(written_.size()) > in_.control.purgeWrite) {
+    while (static_cast<int>(written_.size()) > keep) {
       // Renamed first, so that a crash never leaves a half-removed time directory behind.
       const fs::path dir = in_.caseDir / written_.front(), doomed = dir.string() + ".purge";
       fs::remove_all(doomed);
@@ -297,6 +313,7 @@ class TimeLoop {
     // The last good state becomes a normal time directory; the broken one goes to .failed.
     const TimeState good{sim_->previousTime(), sim_->previousStepIndex(), lastDeltaT_};
     if (lastWrittenTime_ != good.value) fillAndWrite(sim_->previousState(), good);
+    finishWriting();
     const Tait& eos = sim_->equationOfState();
     io::fillParticleData(
         sim_->particles(), [&](double rho) { return eos.pressure(rho); }, metadata_);
@@ -374,6 +391,7 @@ class TimeLoop {
   long lastStepsAtWrite_ = 0;
   std::vector<std::string> written_;             // by this run, oldest first (for purgeWrite)
   std::map<std::string, double> writtenValues_;  // name -> time, to catch name collisions
+  std::future<void> pendingWrite_;                // the time directory being written
 };
 
 }  // namespace

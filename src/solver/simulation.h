@@ -112,7 +112,10 @@ class Simulation {
                         [this](const auto& x, const auto& v, const auto& rho, Rates<Dim>& rates) {
                           evaluateAt(x, v, rho, rates);
                         });
-    for (auto& x : particles_.position) setup_.domain.wrap(x);
+    if (std::find(setup_.domain.periodic.begin(), setup_.domain.periodic.end(), true) !=
+        setup_.domain.periodic.end()) {
+      for (auto& x : particles_.position) setup_.domain.wrap(x);
+    }
     time_ += dt;
     ++stepIndex_;
     if (setup_.models.shepard && stepIndex_ % setup_.models.shepardInterval == 0) {
@@ -130,23 +133,38 @@ class Simulation {
   std::string breakdown() const {
     const double lo = setup_.models.densityMin * eos_.rho0,
                  hi = setup_.models.densityMax * eos_.rho0;
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const auto what = [&](std::size_t i) -> int {  // 0: sound
       const double rho = particles_.density[i];
       if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
           !std::isfinite(rho)) {
-        return fmt::format("non-finite state of particle id {}", particles_.id[i]);
+        return 1;
       }
-      if (rho < lo || rho > hi) {
+      if (rho < lo || rho > hi) return 2;
+      if (particles_.kind[i] == Kind::fluid && !setup_.domain.contains(particles_.position[i])) {
+        return 3;
+      }
+      return 0;
+    };
+    // In parallel (it runs every step); the broken particle reported is the one with the
+    // smallest id, so the message does not depend on memory order or threads.
+    std::int64_t first = std::numeric_limits<std::int64_t>::max();
+    const long n = static_cast<long>(particles_.size());
+#pragma omp parallel for reduction(min : first) schedule(static)
+    for (long i = 0; i < n; ++i) {
+      if (what(static_cast<std::size_t>(i)) != 0) first = std::min(first, particles_.id[i]);
+    }
+    if (first == std::numeric_limits<std::int64_t>::max()) return "";
+    const std::size_t i = static_cast<std::size_t>(
+        std::find(particles_.id.begin(), particles_.id.end(), first) - particles_.id.begin());
+    switch (what(i)) {
+      case 1: return fmt::format("non-finite state of particle id {}", first);
+      case 2:
         return fmt::format(
             "density {:.6g} of particle id {} outside [{:.6g}, {:.6g}] kg/m^3 "
             "(densityLimits in system/sphSchemes)",
-            rho, particles_.id[i], lo, hi);
-      }
-      if (particles_.kind[i] == Kind::fluid && !setup_.domain.contains(particles_.position[i])) {
-        return fmt::format("fluid particle id {} left the domain", particles_.id[i]);
-      }
+            particles_.density[i], first, lo, hi);
+      default: return fmt::format("fluid particle id {} left the domain", first);
     }
-    return "";
   }
 
   double maxFluidSpeed() const {

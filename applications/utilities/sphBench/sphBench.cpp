@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
         "position at t = 0.3 s at each resolution. Writes results.csv and results.md.",
         {{"quick", "", "a short run of every code path (seconds; what CI runs)"},
          {"output", "DIR", "where to write results.csv and results.md (default: sphBench)"},
+         {"passes", "N", "passes over all cases; the fastest pass of each case counts (default 3)"},
          {"root", "DIR", "the sphFoam source tree with tutorials/ (default: this build's)"}});
     if (args.helpRequested()) {
       fmt::print("{}", args.usage());
@@ -91,22 +92,41 @@ int main(int argc, char** argv) {
         "{:<22} {:<14} {:>9} {:>7} {:>6} {:>8} {:>12} {:>9} {:>9} {:>8} {:>7} {:>8} {:>9}", "case",
         "models", "particles", "nbrs", "steps", "wall s", "p-steps/s", "ns/p-step", "peak MiB",
         "B/part", "threads", "bore m", "bore wall");
-    fmt::print("{}\n", header);
     bool failed = false;
-    for (const BenchCase& c : cases) {
-      const BenchResult r = sph::bench::runCaseIsolated(c);
-      results.push_back(r);
-      if (!r.error.empty()) {
-        fmt::print("{:<22} {:<14} failed: {}\n", c.name, c.variant, r.error);
-        failed = true;
-        continue;
+    fmt::print("{}\n", header);
+    // Passes over all cases, each case in a fresh process every pass: a slow spell of a
+    // shared machine then hits one pass of a case, not the case, and the fastest pass counts.
+    // The bore run (expensive, deterministic) is made in the first pass only.
+    const int passes = quick ? 1 : static_cast<int>(std::stol(args.found("passes") ? args.value("passes") : "3"));
+    results.resize(cases.size());
+    for (int pass = 0; pass < passes; ++pass) {
+      fmt::print("pass {} of {}\n", pass + 1, passes);
+      for (std::size_t k = 0; k < cases.size(); ++k) {
+        BenchCase c = cases[k];
+        if (pass > 0) c.boreTime = 0.0;
+        const BenchResult r = sph::bench::runCaseIsolated(c);
+        BenchResult& best = results[k];
+        if (!r.error.empty()) {
+          fmt::print("{:<22} {:<14} failed: {}\n", c.name, c.variant, r.error);
+          best.error = r.error;
+          failed = true;
+          continue;
+        }
+        if (pass == 0 || r.wallSeconds < best.wallSeconds) {
+          const double bore = best.bore, boreWall = best.boreWallSeconds;
+          best = r;
+          if (pass > 0) {
+            best.bore = bore;
+            best.boreWallSeconds = boreWall;
+          }
+        }
+        fmt::print("{:<22} {:<14} {:>9} {:>7.1f} {:>6} {:>8.3f} {:>12.4g} {:>9.1f} {:>9.1f} {:>8.0f} {:>7} {:>8} {:>9}\n",
+                   c.name, c.variant, r.particles, r.neighboursPerParticle, r.steps, r.wallSeconds,
+                   r.particleStepsPerSecond, r.nanosecondsPerParticleStep, r.peakMemoryMiB,
+                   r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"),
+                   r.bore < 0 ? std::string("-") : fmt::format("{:.1f}", r.boreWallSeconds));
+        std::fflush(stdout);
       }
-      fmt::print("{:<22} {:<14} {:>9} {:>7.1f} {:>6} {:>8.3f} {:>12.4g} {:>9.1f} {:>9.1f} {:>8.0f} {:>7} {:>8} {:>9}\n",
-                 c.name, c.variant, r.particles, r.neighboursPerParticle, r.steps, r.wallSeconds,
-                 r.particleStepsPerSecond, r.nanosecondsPerParticleStep, r.peakMemoryMiB,
-                 r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"),
-                 r.bore < 0 ? std::string("-") : fmt::format("{:.1f}", r.boreWallSeconds));
-      std::fflush(stdout);
     }
 
     fs::create_directories(output);

@@ -11,8 +11,11 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fmt/format.h>
+
 #include "io/particleFile.h"
 #include "io/timeDirectories.h"
+#include "postProcess/frontTracking.h"
 
 namespace sph::test {
 
@@ -86,6 +89,12 @@ class Case {
     writeText(file, out.c_str());
   }
 
+  // Run to endTime, writing every writeInterval seconds (shorter than the tutorial's run).
+  void runUntil(double endTime, double writeInterval) const {
+    set("system/controlDict", "endTime", fmt::format("{}", endTime));
+    set("system/controlDict", "writeInterval", fmt::format("{}", writeInterval));
+  }
+
   // Replaces text in a dictionary (for malformed input the YAML editor cannot write).
   void replace(const std::string& dictionary, const std::string& from,
                const std::string& to) const {
@@ -116,6 +125,17 @@ class Case {
   }
 
   std::vector<io::TimeDirectory> times() const { return io::listTimeDirectories(dir_); }
+
+  // The wet-bed bore at a written time: the furthest x from the back wall where the surface of
+  // the main water body stands 0.04 m above the bed (half way from the 0.018 m layer to
+  // Stoker's h2 = 0.063 m), by the estimator of DESIGN.md section 6.
+  postProcess::FrontResult front(const std::string& time) const {
+    const io::ParticleFileData p = particles(time);
+    postProcess::FrontSettings settings;
+    settings.bedLevel = p.bedLevel;
+    settings.threshold = 0.04;
+    return postProcess::trackFront(p, settings);
+  }
 
  private:
   fs::path dir_;

@@ -12,8 +12,7 @@ namespace {
 
 Case wetBedTo(const std::string& name, double endTime) {
   Case c("wetDamBreak", name);
-  c.set("system/controlDict", "endTime", std::to_string(endTime));
-  c.set("system/controlDict", "writeInterval", "0.05");
+  c.runUntil(endTime, 0.05);
   return c;
 }
 

@@ -18,8 +18,7 @@ namespace sph::test {
 
 TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
   Case c("stillWater", "stillWater_1s");
-  c.set("system/controlDict", "endTime", "1");
-  c.set("system/controlDict", "writeInterval", "0.1");
+  c.runUntil(1.0, 0.1);
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult solve = c.run("sphFoam");
   ASSERT_EQ(solve.exitCode, 0) << solve.errors;

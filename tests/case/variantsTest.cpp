@@ -3,19 +3,10 @@
 #include <cmath>
 
 #include "caseRunner.h"
-#include "postProcess/frontTracking.h"
 
 namespace sph::test {
 
 namespace {
-
-double boreAt(const Case& c, const std::string& time) {
-  const io::ParticleFileData p = c.particles(time);
-  postProcess::FrontSettings s;
-  s.bedLevel = p.bedLevel;
-  s.threshold = 0.04;
-  return postProcess::trackFront(p, s).bore;
-}
 
 struct Variant {
   std::string name, dictionary, key, value, logLine;
@@ -32,14 +23,13 @@ class WetDamBreakVariant : public ::testing::TestWithParam<Variant> {};
 TEST_P(WetDamBreakVariant, RunsAndMovesTheBore) {
   const Variant& v = GetParam();
   Case c("wetDamBreak", "variant_" + v.name);
-  c.set("system/controlDict", "endTime", "0.3");
-  c.set("system/controlDict", "writeInterval", "0.1");
+  c.runUntil(0.3, 0.1);
   c.set(v.dictionary, v.key, v.value);
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult r = c.run("sphFoam");
   ASSERT_EQ(r.exitCode, 0) << r.errors;
   EXPECT_NE(r.output.find(v.logLine), std::string::npos) << "log lacks '" << v.logLine << "'";
-  const double bore = boreAt(c, "0.3");
+  const double bore = c.front("0.3").bore;
   std::cout << v.name << ": bore at 0.3 s " << bore << " m\n";
   EXPECT_GT(bore, 0.55);
   EXPECT_LT(bore, 0.85);
@@ -61,8 +51,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(StillWater3D, StaysAtRest) {
   Case c("", "stillWater3D");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
-  c.set("system/controlDict", "endTime", "0.3");
-  c.set("system/controlDict", "writeInterval", "0.1");
+  c.runUntil(0.3, 0.1);
   const RunResult r = c.run("sphFoam");
   ASSERT_EQ(r.exitCode, 0) << r.errors;
   EXPECT_NE(r.output.find("3D"), std::string::npos);

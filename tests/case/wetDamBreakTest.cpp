@@ -3,14 +3,12 @@
 #include <cmath>
 
 #include "caseRunner.h"
-#include "postProcess/frontTracking.h"
 
 namespace sph::test {
 
 TEST(WetDamBreak, BoreAdvancesAsStokerPredictsByPointThree) {
   Case c("wetDamBreak", "wetDamBreak_0.3");
-  c.set("system/controlDict", "endTime", "0.3");
-  c.set("system/controlDict", "writeInterval", "0.05");
+  c.runUntil(0.3, 0.05);
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult solve = c.run("sphFoam");
   ASSERT_EQ(solve.exitCode, 0) << solve.errors;
@@ -37,11 +35,7 @@ TEST(WetDamBreak, BoreAdvancesAsStokerPredictsByPointThree) {
   // Bore: furthest x from the back wall where the surface stands above 0.04 m, half way from
   // the 0.018 m layer to Stoker's h2 = 0.063 m. Stoker's bore (instantaneous release) is at
   // 0.38 + 1.1857 x 0.3 = 0.736 m; the gate's opening time delays the SPH bore somewhat.
-  postProcess::FrontSettings settings;
-  settings.origin = 0.0;
-  settings.bedLevel = p.bedLevel;
-  settings.threshold = 0.04;
-  const postProcess::FrontResult front = postProcess::trackFront(p, settings);
+  const postProcess::FrontResult front = c.front("0.3");
   std::cout << "bore at t = 0.3 s: " << front.bore << " m (Stoker 0.736 m), front " << front.front
             << " m, main body " << front.mainBody << " of " << front.fluid << " fluid particles\n";
   EXPECT_GT(front.bore, 0.55);

@@ -285,17 +285,23 @@ struct RawTolerance<WendlandC2<3>> {
   static constexpr double value = 1.5e-2, gradient = 4e-2;
 };
 
+// The slope b of the linear test field f = a + b.x.
+template <int Dim>
+Vec<Dim> linearSlope() {
+  if constexpr (Dim == 2) {
+    return Vec<Dim>(4.0, -2.0);
+  } else {
+    return Vec<Dim>(4.0, -2.0, 1.0);
+  }
+}
+
 TYPED_TEST(KernelTest, LatticeInterpolationOfLinearField) {
   constexpr int Dim = DimOf<TypeParam>::value;
   const double dx = 0.005, h = 1.3 * dx;
   const TypeParam kernel(h);
   // f = a + b.x with b.x ~ 0.1 a to 0.15 a over the evaluation points (x ~ 0.05).
   const double a = 1.0;
-  Vec<Dim> b;
-  if constexpr (Dim == 2)
-    b = Vec<Dim>(4.0, -2.0);
-  else
-    b = Vec<Dim>(4.0, -2.0, 1.0);
+  const Vec<Dim> b = linearSlope<Dim>();
   for (const auto& x : evaluationPoints<Dim>(dx)) {
     const auto s = latticeSums(kernel, dx, x, a, b);
     const double fx = a + b.dot(x);
@@ -325,11 +331,7 @@ TYPED_TEST(KernelTest, LatticeInterpolationImprovesWithWiderKernel) {
   const double dx = 0.005, h = 2.0 * dx;
   const TypeParam kernel(h);
   const double a = 1.0;
-  Vec<Dim> b;
-  if constexpr (Dim == 2)
-    b = Vec<Dim>(4.0, -2.0);
-  else
-    b = Vec<Dim>(4.0, -2.0, 1.0);
+  const Vec<Dim> b = linearSlope<Dim>();
   for (const auto& x : evaluationPoints<Dim>(dx)) {
     const auto s = latticeSums(kernel, dx, x, a, b);
     const double fx = a + b.dot(x);

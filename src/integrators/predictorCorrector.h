@@ -52,7 +52,9 @@ class PredictorCorrector {
       const std::size_t i = static_cast<std::size_t>(ii);
       const double rhoHalf = p.density[i] + step * rates.densityRate[i];
       if (p.kind[i] == Kind::fluid) {
-        const Vec<Dim> xHalf = p.position[i] + step * (vAtRates[i] + rates.xsph[i]);
+        Vec<Dim> drift = vAtRates[i];
+        if constexpr (compiled::xsph) drift += rates.xsph[i];
+        const Vec<Dim> xHalf = p.position[i] + step * drift;
         const Vec<Dim> vHalf = p.velocity[i] + step * rates.acceleration[i];
         if (extrapolate) {
           xOut[i] = 2.0 * xHalf - p.position[i];

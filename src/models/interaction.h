@@ -9,11 +9,15 @@
 // the instantiation once per run, so an inactive model is not even compiled into the loop.
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/vector.h"
+#include "core/errors.h"
 #include "kernels/kernels.h"
 #include "models/artificialViscosity.h"
+#include "models/compiledModels.h"
 #include "models/modelSettings.h"
 #include "models/tait.h"
 #include "neighbours/neighbourList.h"
@@ -30,7 +34,8 @@ struct PairState {
   double mass;
   double pressureOverRho2;  // P / rho^2
   double soundSpeed;
-  double xsphWeight;  // 1 where XSPH counts this particle as a neighbour, else 0
+  // 1 where XSPH counts this particle as a neighbour, else 0 (absent from a build without XSPH).
+  [[no_unique_address]] std::conditional_t<compiled::xsph, double, compiled::Absent> xsphWeight;
 };
 
 // What one evaluation produces, per particle.
@@ -43,7 +48,7 @@ struct Rates {
 
   void resize(std::size_t n) {
     acceleration.resize(n);
-    xsph.resize(n);
+    if constexpr (compiled::xsph) xsph.resize(n);
     densityRate.resize(n);
     maxMu.resize(n);
   }
@@ -66,14 +71,16 @@ void packState(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
   for (long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     const double r = rho[i];
-    const bool fluid = p.kind[i] == Kind::fluid;
-    out[i] = {x[i],
-              v[i],
-              r,
-              p.mass[i],
-              eos.pressure(r) / (r * r),
-              eos.soundSpeed(r),
-              (xsph == XsphMode::all || fluid) ? 1.0 : 0.0};
+    PairState<Dim>& s = out[i];
+    s.position = x[i];
+    s.velocity = v[i];
+    s.density = r;
+    s.mass = p.mass[i];
+    s.pressureOverRho2 = eos.pressure(r) / (r * r);
+    s.soundSpeed = eos.soundSpeed(r);
+    if constexpr (compiled::xsph) {
+      s.xsphWeight = (xsph == XsphMode::all || p.kind[i] == Kind::fluid) ? 1.0 : 0.0;
+    }
   }
 }
 
@@ -112,7 +119,7 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       out.densityRate[i] = drho;
       out.maxMu[i] = maxMu;
       out.acceleration[i].setZero();
-      out.xsph[i].setZero();
+      if constexpr (compiled::xsph) out.xsph[i].setZero();
       continue;
     }
 
@@ -147,21 +154,30 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
     out.densityRate[i] = drho;
     out.maxMu[i] = maxMu;
     out.acceleration[i] = acc + gravity;
-    out.xsph[i] = coeff.xsphEpsilon * xs;
+    if constexpr (compiled::xsph) out.xsph[i] = coeff.xsphEpsilon * xs;
   }
 }
 
 // The instantiation for a set of models, chosen once per run.
 template <int Dim>
 RatesFunction<Dim> selectRates(const ModelSettings& s) {
+  if ((s.artificialViscosity && !compiled::artificialViscosity) ||
+      (s.xsph != XsphMode::off && !compiled::xsph)) {
+    throw InputError(std::string("this build was compiled without ") + compiled::removedModel +
+                     " (a model-removed benchmark build); switch it off in system/sphSchemes");
+  }
   // XSPH's choice of neighbours (fluid only, or all) is in PairState::xsphWeight.
   auto byXsph = [&]<typename Kernel, bool Viscosity>() -> RatesFunction<Dim> {
-    return s.xsph == XsphMode::off ? &computeRates<Dim, Kernel, Viscosity, false>
-                                   : &computeRates<Dim, Kernel, Viscosity, true>;
+    if constexpr (compiled::xsph) {
+      if (s.xsph != XsphMode::off) return &computeRates<Dim, Kernel, Viscosity, true>;
+    }
+    return &computeRates<Dim, Kernel, Viscosity, false>;
   };
   auto byViscosity = [&]<typename Kernel>() -> RatesFunction<Dim> {
-    return s.artificialViscosity ? byXsph.template operator()<Kernel, true>()
-                                 : byXsph.template operator()<Kernel, false>();
+    if constexpr (compiled::artificialViscosity) {
+      if (s.artificialViscosity) return byXsph.template operator()<Kernel, true>();
+    }
+    return byXsph.template operator()<Kernel, false>();
   };
   return s.kernel == KernelType::wendlandC2 ? byViscosity.template operator()<WendlandC2<Dim>>()
                                             : byViscosity.template operator()<CubicSpline<Dim>>();

@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "core/vector.h"
+#include "core/errors.h"
 #include "kernels/kernels.h"
+#include "models/compiledModels.h"
 #include "models/modelSettings.h"
 #include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
@@ -45,6 +47,14 @@ using ShepardFunction = void (*)(const ParticleSet<Dim>&, const NeighbourList<Di
 
 template <int Dim>
 ShepardFunction<Dim> selectShepard(const ModelSettings& s) {
+  if constexpr (!compiled::shepard) {
+    if (s.shepard) {
+      throw InputError(
+          "this build was compiled without shepard (a model-removed benchmark build); switch it "
+          "off in system/sphSchemes");
+    }
+    return nullptr;
+  }
   return s.kernel == KernelType::wendlandC2 ? &shepardFilter<Dim, WendlandC2<Dim>>
                                             : &shepardFilter<Dim, CubicSpline<Dim>>;
 }

@@ -118,10 +118,12 @@ class Simulation {
     }
     time_ += dt;
     ++stepIndex_;
-    if (setup_.models.shepard && stepIndex_ % setup_.models.shepardInterval == 0) {
-      if (neighbours_.stale(particles_.position)) reorderAndRebuild();
-      shepard_(particles_, neighbours_, h_, filtered_);
-      particles_.density.swap(filtered_);
+    if constexpr (compiled::shepard) {
+      if (setup_.models.shepard && stepIndex_ % setup_.models.shepardInterval == 0) {
+        if (neighbours_.stale(particles_.position)) reorderAndRebuild();
+        shepard_(particles_, neighbours_, h_, filtered_);
+        particles_.density.swap(filtered_);
+      }
     }
   }
 

@@ -10,6 +10,7 @@
 #include "core/arguments.h"
 #include "core/errors.h"
 #include "io/timeDirectories.h"
+#include "models/compiledModels.h"
 #include "solver/benchmark.h"
 
 namespace fs = std::filesystem;
@@ -18,7 +19,32 @@ using sph::bench::BenchResult;
 
 namespace {
 
-std::vector<BenchCase> benchCases(bool quick, const fs::path& root) {
+// The rows that show what each optional model costs: the seed model and each model toggled
+// against it, on the wet bed. A build compiled without a model (compiledModels.h) runs only the
+// row with that model off, labelled "removed", to compare with the "off" row of a full build.
+void addModelCostCases(std::vector<BenchCase>& cases, const BenchCase& base) {
+  auto toggle = [&](const std::string& variant, auto set) {
+    BenchCase c = base;
+    c.variant = variant;
+    set(c);
+    cases.push_back(c);
+  };
+  if constexpr (*sph::compiled::removedModel != '\0') {
+    const std::string removed = sph::compiled::removedModel;
+    if (removed == "shepard") toggle("shepard removed", [](BenchCase&) {});
+    if (removed == "xsph") toggle("xsph removed", [](BenchCase& c) { c.xsph = false; });
+    if (removed == "artificialViscosity") {
+      toggle("viscosity removed", [](BenchCase& c) { c.artificialViscosity = false; });
+    }
+    return;
+  }
+  toggle("seed", [](BenchCase&) {});
+  toggle("shepard on", [](BenchCase& c) { c.shepard = true; });
+  toggle("xsph off", [](BenchCase& c) { c.xsph = false; });
+  toggle("viscosity off", [](BenchCase& c) { c.artificialViscosity = false; });
+}
+
+std::vector<BenchCase> benchCases(bool quick, bool modelCostOnly, const fs::path& root) {
   const fs::path wetBed = root / "tutorials" / "wetDamBreak";
   const fs::path still = root / "tutorials" / "stillWater";
   const fs::path block = root / "etc" / "benchmarkCases" / "waterBlock3D";
@@ -35,6 +61,14 @@ std::vector<BenchCase> benchCases(bool quick, const fs::path& root) {
     cases.push_back(c);
     return &cases.back();
   };
+  const double dx = quick ? 0.005 : 0.0025;
+  const int steps = quick ? 50 : 500, warmup = quick ? 20 : 100;
+  if (modelCostOnly || *sph::compiled::removedModel != '\0') {
+    BenchCase base = *add("wetBed", wetBed, dx, warmup, steps);
+    cases.clear();
+    addModelCostCases(cases, base);
+    return cases;
+  }
   if (quick) {
     add("wetBed", wetBed, 0.005, 20, 50)->boreTime = 0.05;
     add("stillWater", still, 0.01, 20, 50);
@@ -46,17 +80,14 @@ std::vector<BenchCase> benchCases(bool quick, const fs::path& root) {
     add("block3D", block, 0.0042, 5, 20);    // about 400k particles
   }
   // The cost of each optional model, on and off, and the thread scaling, on the wet bed.
-  const double dx = quick ? 0.005 : 0.0025;
-  const int steps = quick ? 50 : 500, warmup = quick ? 20 : 100;
-  auto toggle = [&](const std::string& variant, auto set) {
-    BenchCase* c = add("wetBed", wetBed, dx, warmup, steps);
-    c->variant = variant;
-    set(*c);
-  };
-  toggle("shepard on", [](BenchCase& c) { c.shepard = true; });
-  toggle("xsph off", [](BenchCase& c) { c.xsph = false; });
-  toggle("viscosity off", [](BenchCase& c) { c.artificialViscosity = false; });
-  toggle("1 thread", [](BenchCase& c) { c.threads = 1; });
+  BenchCase base = *add("wetBed", wetBed, dx, warmup, steps);
+  cases.pop_back();
+  std::vector<BenchCase> toggles;
+  addModelCostCases(toggles, base);
+  cases.insert(cases.end(), toggles.begin() + 1, toggles.end());  // the seed row is above
+  base.variant = "1 thread";
+  base.threads = 1;
+  cases.push_back(base);
   return cases;
 }
 
@@ -74,6 +105,7 @@ int main(int argc, char** argv) {
         "water: particle-steps per second, memory, the cost of each optional model, and the bore "
         "position at t = 0.3 s at each resolution. Writes results.csv and results.md.",
         {{"quick", "", "a short run of every code path (seconds; what CI runs)"},
+         {"modelCost", "", "only the rows of the model costs (wet bed, each model on and off)"},
          {"output", "DIR", "where to write results.csv and results.md (default: sphBench)"},
          {"passes", "N", "passes over all cases; the fastest pass of each case counts (default 3)"},
          {"root", "DIR", "the sphFoam source tree with tutorials/ (default: this build's)"}});
@@ -84,9 +116,10 @@ int main(int argc, char** argv) {
     const bool quick = args.found("quick");
     const fs::path root = args.found("root") ? fs::path(args.value("root")) : fs::path(SPH_SOURCE_DIR);
     const fs::path output = args.found("output") ? fs::path(args.value("output")) : fs::path("sphBench");
-    fmt::print("sphBench ({} build{})\n\n", SPH_BUILD_TYPE, quick ? ", --quick" : "");
+    fmt::print("sphBench ({} build{}{})\n\n", SPH_BUILD_TYPE, quick ? ", --quick" : "",
+               *sph::compiled::removedModel ? fmt::format(", without {}", sph::compiled::removedModel) : "");
 
-    const auto cases = benchCases(quick, root);
+    const auto cases = benchCases(quick, args.found("modelCost"), root);
     std::vector<BenchResult> results;
     const std::string header = fmt::format(
         "{:<22} {:<14} {:>9} {:>7} {:>6} {:>8} {:>12} {:>9} {:>9} {:>8} {:>7} {:>8} {:>9}", "case",

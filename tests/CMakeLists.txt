@@ -20,6 +20,7 @@ sph_unit_test(kernelTest unit/kernelTest.cpp LIBS sphKernels)
 sph_unit_test(modelsTest unit/modelsTest.cpp LIBS sphModels)
 sph_unit_test(cellListTest unit/cellListTest.cpp LIBS sphNeighbours)
 sph_unit_test(neighbourListTest unit/neighbourListTest.cpp LIBS sphNeighbours sphParticles)
+sph_unit_test(interactionTest unit/interactionTest.cpp LIBS sphModels sphNeighbours sphParticles)
 
 # End-to-end case tests: run the applications on copies of the tutorials (label "case").
 function(sph_case_test name source)

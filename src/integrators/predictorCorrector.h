@@ -30,7 +30,6 @@ class PredictorCorrector {
     xp_.resize(n);
     vp_.resize(n);
     rhop_.resize(n);
-    ratesHalf_.resize(n);
     const double half = 0.5 * dt;
     update(p, ratesNow, p.velocity, t, t + half, half, boundaries, xp_, vp_, rhop_, false);
     evaluate(xp_, vp_, rhop_, ratesHalf_);
@@ -39,9 +38,22 @@ class PredictorCorrector {
   }
 
  private:
+  // Without XSPH the rates carry no correction (empty), and the update loop has no term for it.
+  static void update(const ParticleSet<Dim>& p, const Rates<Dim>& rates,
+                     const std::vector<Vec<Dim>>& vAtRates, double t0, double t1, double step,
+                     const BoundaryKinematics<Dim>& boundaries, std::vector<Vec<Dim>>& xOut,
+                     std::vector<Vec<Dim>>& vOut, std::vector<double>& rhoOut, bool extrapolate) {
+    if (rates.xsph.empty()) {
+      update<false>(p, rates, vAtRates, t0, t1, step, boundaries, xOut, vOut, rhoOut, extrapolate);
+    } else {
+      update<true>(p, rates, vAtRates, t0, t1, step, boundaries, xOut, vOut, rhoOut, extrapolate);
+    }
+  }
+
   // y_out = y^n + step f, or with extrapolate 2 (y^n + step f) - y^n. vAtRates is the velocity
   // of the state the rates were taken at. Each particle reads and writes only its own entries,
   // so the outputs may alias p's arrays.
+  template <bool WithXsph>
   static void update(const ParticleSet<Dim>& p, const Rates<Dim>& rates,
                      const std::vector<Vec<Dim>>& vAtRates, double t0, double t1, double step,
                      const BoundaryKinematics<Dim>& boundaries, std::vector<Vec<Dim>>& xOut,
@@ -53,7 +65,7 @@ class PredictorCorrector {
       const double rhoHalf = p.density[i] + step * rates.densityRate[i];
       if (p.kind[i] == Kind::fluid) {
         Vec<Dim> drift = vAtRates[i];
-        if constexpr (compiled::xsph) drift += rates.xsph[i];
+        if constexpr (WithXsph) drift += rates.xsph[i];
         const Vec<Dim> xHalf = p.position[i] + step * drift;
         const Vec<Dim> vHalf = p.velocity[i] + step * rates.acceleration[i];
         if (extrapolate) {

@@ -29,6 +29,4 @@ inline constexpr const char* removedModel = !artificialViscosity ? "artificialVi
                                             : !shepard           ? "shepard"
                                                                  : "";
 
-struct Absent {};  // a member a removed model does not need; takes no space
-
 }  // namespace sph::compiled

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "core/vector.h"
@@ -34,21 +33,19 @@ struct PairState {
   double mass;
   double pressureOverRho2;  // P / rho^2
   double soundSpeed;
-  // 1 where XSPH counts this particle as a neighbour, else 0 (absent from a build without XSPH).
-  [[no_unique_address]] std::conditional_t<compiled::xsph, double, compiled::Absent> xsphWeight;
 };
 
 // What one evaluation produces, per particle.
 template <int Dim>
 struct Rates {
   std::vector<Vec<Dim>> acceleration;  // dv/dt (fluid; zero for boundaries)
-  std::vector<Vec<Dim>> xsph;          // XSPH velocity correction (fluid)
+  std::vector<Vec<Dim>> xsph;          // XSPH velocity correction (fluid); empty if XSPH is off
   std::vector<double> densityRate;     // drho/dt
   std::vector<double> maxMu;           // max_j |h v_ij.x_ij / (r^2 + 0.01 h^2)|, for the time step
 
-  void resize(std::size_t n) {
+  void resize(std::size_t n, bool withXsph) {
     acceleration.resize(n);
-    if constexpr (compiled::xsph) xsph.resize(n);
+    xsph.resize(withXsph ? n : 0);
     densityRate.resize(n);
     maxMu.resize(n);
   }
@@ -64,7 +61,7 @@ struct InteractionCoefficients {
 template <int Dim>
 void packState(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
                const std::vector<double>& rho, const ParticleSet<Dim>& p, const Tait& eos,
-               XsphMode xsph, std::vector<PairState<Dim>>& out) {
+               std::vector<PairState<Dim>>& out) {
   const long n = static_cast<long>(x.size());
   out.resize(x.size());
 #pragma omp parallel for schedule(static)
@@ -78,9 +75,6 @@ void packState(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
     s.mass = p.mass[i];
     s.pressureOverRho2 = eos.pressure(r) / (r * r);
     s.soundSpeed = eos.soundSpeed(r);
-    if constexpr (compiled::xsph) {
-      s.xsphWeight = (xsph == XsphMode::all || p.kind[i] == Kind::fluid) ? 1.0 : 0.0;
-    }
   }
 }
 
@@ -89,14 +83,14 @@ using RatesFunction = void (*)(const std::vector<PairState<Dim>>&, const std::ve
                                const NeighbourList<Dim>&, const InteractionCoefficients&,
                                const Vec<Dim>& gravity, Rates<Dim>&);
 
-template <int Dim, typename Kernel, bool Viscosity, bool Xsph>
+template <int Dim, typename Kernel, bool Viscosity, XsphMode Xsph>
 void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
                   const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,
                   const Vec<Dim>& gravity, Rates<Dim>& out) {
   const Kernel kernel(coeff.h);
   const ArtificialViscosity av(coeff.alpha, coeff.beta, coeff.h);
   const long n = static_cast<long>(state.size());
-  out.resize(state.size());
+  out.resize(state.size(), Xsph != XsphMode::off);
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (long ii = 0; ii < n; ++ii) {
@@ -119,7 +113,7 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       out.densityRate[i] = drho;
       out.maxMu[i] = maxMu;
       out.acceleration[i].setZero();
-      if constexpr (compiled::xsph) out.xsph[i].setZero();
+      if constexpr (Xsph != XsphMode::off) out.xsph[i].setZero();
       continue;
     }
 
@@ -147,14 +141,17 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
         pressureTerm += vDotX < 0.0 ? viscous : 0.0;
       }
       acc -= (pj.mass * pressureTerm * F) * xij;
-      if constexpr (Xsph) {
-        xs -= (pj.xsphWeight * pj.mass * invRhoMean * kernel.W(r)) * vij;
+      if constexpr (Xsph == XsphMode::all) xs -= (pj.mass * invRhoMean * kernel.W(r)) * vij;
+      if constexpr (Xsph == XsphMode::fluid) {
+        // Boundary neighbours are flagged in the list entry: no lookup of their kind.
+        const double w = NeighbourList<Dim>::isBoundary(*e) ? 0.0 : kernel.W(r);
+        xs -= (pj.mass * invRhoMean * w) * vij;
       }
     }
     out.densityRate[i] = drho;
     out.maxMu[i] = maxMu;
     out.acceleration[i] = acc + gravity;
-    if constexpr (compiled::xsph) out.xsph[i] = coeff.xsphEpsilon * xs;
+    if constexpr (Xsph != XsphMode::off) out.xsph[i] = coeff.xsphEpsilon * xs;
   }
 }
 
@@ -166,12 +163,12 @@ RatesFunction<Dim> selectRates(const ModelSettings& s) {
     throw InputError(std::string("this build was compiled without ") + compiled::removedModel +
                      " (a model-removed benchmark build); switch it off in system/sphSchemes");
   }
-  // XSPH's choice of neighbours (fluid only, or all) is in PairState::xsphWeight.
   auto byXsph = [&]<typename Kernel, bool Viscosity>() -> RatesFunction<Dim> {
     if constexpr (compiled::xsph) {
-      if (s.xsph != XsphMode::off) return &computeRates<Dim, Kernel, Viscosity, true>;
+      if (s.xsph == XsphMode::fluid) return &computeRates<Dim, Kernel, Viscosity, XsphMode::fluid>;
+      if (s.xsph == XsphMode::all) return &computeRates<Dim, Kernel, Viscosity, XsphMode::all>;
     }
-    return &computeRates<Dim, Kernel, Viscosity, false>;
+    return &computeRates<Dim, Kernel, Viscosity, XsphMode::off>;
   };
   auto byViscosity = [&]<typename Kernel>() -> RatesFunction<Dim> {
     if constexpr (compiled::artificialViscosity) {

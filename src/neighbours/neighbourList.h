@@ -25,10 +25,14 @@ namespace sph {
 template <int Dim>
 class NeighbourList {
  public:
-  // An entry packs the neighbour index with the code of its periodic image shift.
+  // An entry packs the neighbour index, a flag set when the neighbour is a boundary particle
+  // (so that a fluid-only model can skip it without looking up its kind), and the code of its
+  // periodic image shift.
   static constexpr int shiftBits = 5;
   static constexpr std::uint32_t shiftMask = (1u << shiftBits) - 1u;
-  static constexpr std::uint32_t maxParticles = 1u << (32 - shiftBits);
+  static constexpr std::uint32_t boundaryFlag = 1u << shiftBits;
+  static constexpr int indexShift = shiftBits + 1;
+  static constexpr std::uint32_t maxParticles = 1u << (32 - indexShift);
 
   NeighbourList(const Domain<Dim>& domain, double support, double skin)
       : domain_(domain), support_(support), skin_(skin), cells_(domain, support + skin) {
@@ -101,14 +105,15 @@ class NeighbourList {
       cells_.forEachCandidate(i, [&](std::uint32_t j, const Vec<Dim>& shift) {
         if (j == i || (!iFluid && kind[j] != Kind::fluid)) return;
         if ((x[i] - (x[j] + shift)).squaredNorm() < reach2)
-          *out++ = (j << shiftBits) | shiftCode(shift);
+          *out++ = (j << indexShift) | (kind[j] == Kind::fluid ? 0u : boundaryFlag) |
+                   shiftCode(shift);
       });
       // Sum order by neighbour id (insertion sort: the lists are short and nearly sorted).
       for (std::uint32_t* a = first + 1; a < out; ++a) {
         const std::uint32_t e = *a;
-        const std::int64_t key = id[e >> shiftBits];
+        const std::int64_t key = id[index(e)];
         std::uint32_t* b = a;
-        while (b > first && id[*(b - 1) >> shiftBits] > key) {
+        while (b > first && id[index(*(b - 1))] > key) {
           *b = *(b - 1);
           --b;
         }
@@ -118,7 +123,8 @@ class NeighbourList {
     ++builds_;
   }
 
-  // The list of particle i: entries in [begin, end); decode with index() and shift().
+  // The list of particle i: entries in [begin, end); decode with index(), isBoundary() and
+  // shift().
   const std::uint32_t* begin(std::size_t i) const {
     return entries_.data() + count_[i];
   }
@@ -126,7 +132,10 @@ class NeighbourList {
     return entries_.data() + count_[i + 1];
   }
   static std::uint32_t index(std::uint32_t entry) {
-    return entry >> shiftBits;
+    return entry >> indexShift;
+  }
+  static bool isBoundary(std::uint32_t entry) {
+    return (entry & boundaryFlag) != 0;
   }
   const Vec<Dim>& shift(std::uint32_t entry) const {
     return shifts_[entry & shiftMask];

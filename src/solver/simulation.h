@@ -90,7 +90,6 @@ class Simulation {
       const auto* motion = setup_.boundaries.motionOf(particles_.body[i]);
       particles_.velocity[i] = motion ? motion->velocityAt(time_) : Vec<Dim>::Zero();
     }
-    ratesNow_.resize(particles_.size());
   }
 
   // First half of a step: the rates at the current state; returns the stable time step.
@@ -241,7 +240,7 @@ class Simulation {
                   const std::vector<double>& rho, Rates<Dim>& rates) {
     // The predicted half-step positions may have moved past the skin: rebuild (no reorder).
     if (neighbours_.stale(x)) neighbours_.build(x, particles_.id, particles_.kind);
-    packState(x, v, rho, particles_, eos_, setup_.models.xsph, state_);
+    packState(x, v, rho, particles_, eos_, state_);
     rates_(state_, particles_.kind, neighbours_, coefficients_, gravity_, rates);
   }
 

@@ -59,6 +59,8 @@ std::set<std::pair<std::size_t, std::size_t>> listed(const Cloud& c, const Neigh
       EXPECT_GT(c.id[j], previousId) << "list of particle " << i << " not sorted by id";
       previousId = c.id[j];
       EXPECT_FALSE(c.kind[i] != Kind::fluid && c.kind[j] != Kind::fluid) << "boundary pair listed";
+      EXPECT_EQ(NeighbourList<2>::isBoundary(*e), c.kind[j] != Kind::fluid)
+          << "boundary flag of neighbour " << j << " of particle " << i;
       if ((c.x[i] - (c.x[j] + list.shift(*e))).squaredNorm() < support * support) pairs.insert({i, j});
     }
   }

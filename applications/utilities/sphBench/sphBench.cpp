@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
         "position at t = 0.3 s at each resolution. Writes results.csv and results.md.",
         {{"quick", "", "a short run of every code path (seconds; what CI runs)"},
          {"modelCost", "", "only the rows of the model costs (wet bed, each model on and off)"},
+         {"only", "MODELS", "only the rows with this models label (e.g. 'xsph off')"},
          {"output", "DIR", "where to write results.csv and results.md (default: sphBench)"},
          {"passes", "N", "passes over all cases; the fastest pass of each case counts (default 3)"},
          {"root", "DIR", "the sphFoam source tree with tutorials/ (default: this build's)"}});
@@ -119,7 +120,12 @@ int main(int argc, char** argv) {
     fmt::print("sphBench ({} build{}{})\n\n", SPH_BUILD_TYPE, quick ? ", --quick" : "",
                *sph::compiled::removedModel ? fmt::format(", without {}", sph::compiled::removedModel) : "");
 
-    const auto cases = benchCases(quick, args.found("modelCost"), root);
+    auto cases = benchCases(quick, args.found("modelCost"), root);
+    if (args.found("only")) {
+      const std::string only = args.value("only");
+      std::erase_if(cases, [&](const BenchCase& c) { return c.variant != only; });
+      if (cases.empty()) throw sph::InputError(fmt::format("-only: no rows labelled '{}'", only));
+    }
     std::vector<BenchResult> results;
     const std::string header = fmt::format(
         "{:<22} {:<14} {:>9} {:>7} {:>6} {:>8} {:>12} {:>9} {:>9} {:>8} {:>7} {:>8} {:>9}", "case",

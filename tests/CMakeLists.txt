@@ -21,6 +21,10 @@ sph_unit_test(modelsTest unit/modelsTest.cpp LIBS sphModels)
 sph_unit_test(cellListTest unit/cellListTest.cpp LIBS sphNeighbours)
 sph_unit_test(neighbourListTest unit/neighbourListTest.cpp LIBS sphNeighbours sphParticles)
 sph_unit_test(interactionTest unit/interactionTest.cpp LIBS sphModels sphNeighbours sphParticles)
+sph_unit_test(timeSelectionTest unit/timeSelectionTest.cpp LIBS sphPostProcess)
+sph_unit_test(waveFrontTest unit/waveFrontTest.cpp LIBS sphPostProcess)
+sph_unit_test(surfaceExtractTest unit/surfaceExtractTest.cpp LIBS sphPostProcess)
+sph_unit_test(probesTest unit/probesTest.cpp LIBS sphPostProcess)
 
 # End-to-end case tests: run the applications on copies of the tutorials (label "case").
 function(sph_case_test name source)

@@ -1,0 +1,2 @@
+add_executable(surfaceExtract surfaceExtract.cpp)
+target_link_libraries(surfaceExtract PRIVATE sphPostProcess)

@@ -1,0 +1,2 @@
+add_executable(waveFront waveFront.cpp)
+target_link_libraries(waveFront PRIVATE sphPostProcess)

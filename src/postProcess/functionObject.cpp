@@ -1,0 +1,39 @@
+#include "postProcess/functionObject.h"
+
+#include <fmt/format.h>
+
+#include "core/errors.h"
+#include "io/timeDirectories.h"
+
+namespace fs = std::filesystem;
+
+namespace sph::postProcess {
+
+fs::path FunctionObject::outputDirectory(double startTime) const {
+  const fs::path dir = context_.caseDir / "postProcessing" / context_.name /
+                       io::timeName(startTime, context_.timePrecision);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot create the directory: {}", dir.string(), ec.message()));
+  return dir;
+}
+
+const std::vector<std::string>& functionObjectTypes() {
+  static const std::vector<std::string> types = {"waveFront", "surfaceExtract", "probes"};
+  return types;
+}
+
+std::unique_ptr<FunctionObject> makeFunctionObject(const std::string& type, const Dictionary& dict,
+                                                   const FunctionObjectContext& context) {
+  if (type == "waveFront") return makeWaveFront(dict, context);
+  if (type == "surfaceExtract") return makeSurfaceExtract(dict, context);
+  if (type == "probes") return makeProbes(dict, context);
+  std::string known;
+  for (const auto& t : functionObjectTypes()) known += (known.empty() ? "" : ", ") + t;
+  const std::string suggestion = closestMatch(type, functionObjectTypes());
+  throw InputError(fmt::format("{}: unknown function object type '{}'{} (known: {})", dict.where("type"),
+                               type, suggestion.empty() ? "" : fmt::format(", did you mean '{}'?", suggestion),
+                               known));
+}
+
+}  // namespace sph::postProcess

@@ -1,0 +1,11 @@
+#pragma once
+// The whole of a post-processing application (waveFront, surfaceExtract, probes): reads
+// system/<type>Dict (or -dict FILE), makes the function object of that type and runs it over
+// the selected time directories (-time RANGE, -latestTime; default all), then end().
+#include <string>
+
+namespace sph::postProcess {
+
+int postProcessUtilityMain(int argc, char** argv, const std::string& type, const std::string& purpose);
+
+}  // namespace sph::postProcess

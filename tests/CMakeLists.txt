@@ -33,7 +33,7 @@ function(sph_case_test name source)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/case)
   target_compile_definitions(${name} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  add_dependencies(${name} preProcess sphFoam)
+  add_dependencies(${name} preProcess sphFoam waveFront surfaceExtract probes)
   gtest_discover_tests(${name} PROPERTIES LABELS case TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -42,6 +42,7 @@ sph_case_test(stillWaterTest stillWaterTest.cpp)
 sph_case_test(restartTest restartTest.cpp)
 sph_case_test(badInputTest badInputTest.cpp)
 sph_case_test(variantsTest variantsTest.cpp)
+sph_case_test(postProcessTest postProcessTest.cpp)
 
 # The benchmark's short mode: every benchmark code path runs (no timing is asserted).
 add_test(NAME sphBenchQuick COMMAND sphBench --quick --output ${CMAKE_BINARY_DIR}/testRuns/sphBenchQuick)

@@ -492,6 +492,48 @@ std::vector<double> Dictionary::scalarList(const std::string& key, const std::ve
   return def;
 }
 
+std::vector<std::vector<double>> Dictionary::scalarLists(const std::string& key,
+                                                         const std::vector<std::size_t>& lengths,
+                                                         const Bounds& bounds) const {
+  const Entry entry = require(key);
+  const std::string inner = listDescription(lengths, bounds);
+  if (!entry.value.IsSequence()) {
+    failAt(entry.line, qualified(key),
+           fmt::format("expected a list, each element {}, got {}", inner, shown(entry.value)));
+  }
+  std::vector<std::vector<double>> lists;
+  std::string recorded;
+  for (const auto& element : entry.value) {
+    const int line = lineOf(element, entry.line);
+    const std::string what = fmt::format("{}[{}]", qualified(key), lists.size());
+    if (!element.IsSequence() ||
+        (!lengths.empty() &&
+         std::find(lengths.begin(), lengths.end(), element.size()) == lengths.end())) {
+      failAt(line, what, fmt::format("expected {}, got {}", inner, shown(element)));
+    }
+    std::vector<double> values;
+    for (const auto& number : element) {
+      double value = 0.0;
+      const std::string error = checkNumber(number, bounds, value);
+      if (!error.empty()) failAt(lineOf(number, line), fmt::format("{}[{}]", what, values.size()), error);
+      values.push_back(value);
+    }
+    recorded += (recorded.empty() ? "" : ", ") + formatList(values);
+    lists.push_back(std::move(values));
+  }
+  record(key, "[" + recorded + "]", false);
+  return lists;
+}
+
+std::string Dictionary::whereElement(const std::string& key, std::size_t index) const {
+  const auto entry = lookup(key);
+  int line = entry ? entry->line : line_;
+  if (entry && entry->value.IsSequence() && index < entry->value.size()) {
+    line = lineOf(entry->value[index], line);
+  }
+  return fmt::format("{}:{}: {}[{}]", shared_->fileName, line, qualified(key), index);
+}
+
 Dictionary Dictionary::subDict(const std::string& key) const {
   const Entry entry = require(key);
   // "key:" with nothing after it is YAML null; read it as an empty dictionary.

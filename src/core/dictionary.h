@@ -76,6 +76,14 @@ class Dictionary {
                                  const std::vector<std::size_t>& lengths,
                                  const Bounds& bounds = {}) const;
 
+  // A list of such lists, e.g. points [[x, y, z], ...]; an empty list is allowed. Errors name
+  // the element ("probeLocations[2]") and its line.
+  std::vector<std::vector<double>> scalarLists(const std::string& key,
+                                               const std::vector<std::size_t>& lengths,
+                                               const Bounds& bounds = {}) const;
+  // "<file>:<line>: <scope.key>[index]" of an element of a list (for errors found later).
+  std::string whereElement(const std::string& key, std::size_t index) const;
+
   // Sub-dictionaries (maps). Missing required one, or a value that is not a map, is an error.
   Dictionary subDict(const std::string& key) const;
   // An absent optional sub-dictionary reads as an empty one (all defaults apply).

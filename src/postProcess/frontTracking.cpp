@@ -82,27 +82,39 @@ FrontResult trackFront(const io::ParticleFileData& p, const FrontSettings& s) {
   const std::vector<int> body = fluidBodies(p, link);
 
   FrontResult result;
-  result.bore = std::numeric_limits<double>::quiet_NaN();
-  double front = -std::numeric_limits<double>::infinity();
-  std::map<long, std::pair<double, double>> columns;  // column -> (top z, furthest x)
+  std::vector<std::size_t> bodySize;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != 0) continue;
+    if (body[i] < 0) continue;
     ++result.fluid;
-    if (body[i] != 0) continue;
-    ++result.mainBody;
-    const double x = p.position[i][0], z = p.position[i][2];
-    front = std::max(front, x);
-    const long c = static_cast<long>(std::floor((x - s.origin) / width));
-    auto [it, inserted] = columns.try_emplace(c, z, x);
+    const auto b = static_cast<std::size_t>(body[i]);
+    if (b >= bodySize.size()) bodySize.resize(b + 1, 0);
+    ++bodySize[b];
+  }
+  const double minSize = s.minBodyFraction * static_cast<double>(result.fluid);
+  result.mainBody = bodySize.empty() ? 0 : bodySize[0];
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  result.bore = nan;
+  double front = -std::numeric_limits<double>::infinity();
+  std::map<long, std::pair<double, double>> columns;  // column -> (top z, furthest distance)
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (body[i] < 0) continue;
+    const auto b = static_cast<std::size_t>(body[i]);
+    const double distance = s.sign * (p.position[i][static_cast<std::size_t>(s.axis)] - s.origin);
+    if (b == 0 || static_cast<double>(bodySize[b]) >= minSize) front = std::max(front, distance);
+    if (b != 0) continue;
+    const double z = p.position[i][2];
+    const long c = static_cast<long>(std::floor(distance / width));
+    auto [it, inserted] = columns.try_emplace(c, z, distance);
     if (!inserted) {
       it->second.first = std::max(it->second.first, z);
-      it->second.second = std::max(it->second.second, x);
+      it->second.second = std::max(it->second.second, distance);
     }
   }
-  result.front = result.mainBody ? front - s.origin : std::numeric_limits<double>::quiet_NaN();
+  result.front = result.mainBody ? front + 0.5 * p.dx : nan;
   for (auto it = columns.rbegin(); it != columns.rend(); ++it) {
     if (it->second.first - s.bedLevel > s.threshold) {
-      result.bore = it->second.second - s.origin;
+      result.bore = it->second.second;
       break;
     }
   }

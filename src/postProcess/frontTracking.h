@@ -3,9 +3,12 @@
 // wet bed (DESIGN.md section 6). One estimator for tests, waveFront and the benchmark.
 //
 // The main body is the largest set of fluid particles connected by links shorter than
-// linkLength (default 1.5 dx), so detached droplets and spray are ignored. Columns of width
-// 2 dx along x hold the main-body particles; a column's height is its highest particle above
-// the bed. The bore position is the furthest x of a column higher than the threshold.
+// linkLength (default 1.5 dx). The front is the leading edge (the furthest particle plus dx/2,
+// the edge of its volume) over the main body and every detached body of at least
+// minBodyFraction of the fluid particles, so droplets and spray are ignored while a large
+// detached mass still counts. Columns of width 2 dx along the direction hold the main-body
+// particles; a column's height is its highest particle above the bed. The bore position is the
+// furthest point of a column higher than the threshold.
 #include <vector>
 
 #include "io/particleFile.h"
@@ -13,16 +16,19 @@
 namespace sph::postProcess {
 
 struct FrontSettings {
-  double origin = 0.0;       // x of the reference line (the reservoir's back wall)
+  int axis = 0;              // the direction the water advances in: axis (0 x, 1 y) ...
+  double sign = 1.0;         // ... and sense (+1 or -1)
+  double origin = 0.0;       // coordinate of the reference line along that axis (e.g. back wall)
   double bedLevel = 0.0;     // z of the bed
   double threshold = 0.04;   // height above the bed that counts as the bore (m)
   double linkLength = 0.0;   // 0: 1.5 dx
   double columnWidth = 0.0;  // 0: 2 dx
+  double minBodyFraction = 0.01;  // smaller detached bodies are spray
 };
 
 struct FrontResult {
-  double front = 0.0;  // furthest x of the main body, from origin
-  double bore = 0.0;   // furthest x of a column above the threshold, from origin (NaN if none)
+  double front = 0.0;  // leading edge, distance from origin along the direction (NaN if no fluid)
+  double bore = 0.0;   // furthest point of a column above the threshold, from origin (NaN if none)
   std::size_t mainBody = 0;  // particles in the main body
   std::size_t fluid = 0;     // fluid particles in all
 };

@@ -18,24 +18,40 @@ int postProcessUtilityMain(int argc, char** argv, const std::string& type, const
   return runApplication(
       argc, argv, type, purpose,
       [&](const Arguments& args, const fs::path& caseDir) {
+        // The settings: -dict FILE, else system/<type>Dict, else the controlDict functions
+        // entry of this type (so the application repeats what the solver's function object
+        // did, into the same folder), else all defaults.
+        const fs::path controlFile = caseDir / "system" / "controlDict";
+        std::optional<Dictionary> controlDict;
+        if (fs::exists(controlFile)) controlDict = Dictionary::read(controlFile);
+        std::string name = type;
         const fs::path dictFile =
             args.found("dict") ? fs::path(args.value("dict")) : caseDir / "system" / (type + "Dict");
-        // A missing dictionary means all defaults (a type with required keys then names them).
-        const Dictionary dict = fs::exists(dictFile) || args.found("dict")
-                                    ? Dictionary::read(dictFile)
-                                    : Dictionary::parse("{}", dictFile.string());
+        std::optional<Dictionary> dict;
+        if (args.found("dict") || fs::exists(dictFile)) {
+          dict = Dictionary::read(dictFile);
+        } else if (controlDict) {
+          const Dictionary functions = controlDict->optionalSubDict("functions");
+          for (const std::string& entry : functions.keys()) {
+            const Dictionary f = functions.subDict(entry);
+            if (f.found("type") && f.word("type", functionObjectTypes()) == type) {
+              dict = f;
+              name = entry;
+              log::info("Settings of the function object '{}' in {}", entry, controlFile.string());
+              break;
+            }
+          }
+        }
+        if (!dict) dict = Dictionary::parse("{}", dictFile.string());
         const auto times = selectTimes(
             caseDir, args.found("time") ? std::optional<std::string>(args.value("time")) : std::nullopt,
             args.found("latestTime"));
         // Output folders are named like the time directories (controlDict timePrecision).
-        int timePrecision = 6;
-        if (fs::exists(caseDir / "system" / "controlDict")) {
-          timePrecision = static_cast<int>(
-              Dictionary::read(caseDir / "system" / "controlDict").integer("timePrecision", 6, 1, 17));
-        }
-        FunctionObjectContext context{caseDir, type, timePrecision};
-        const auto object = makeFunctionObject(type, dict, context);
-        for (const auto& line : dict.settings()) log::info("  {}", line);
+        const int timePrecision =
+            controlDict ? static_cast<int>(controlDict->integer("timePrecision", 6, 1, 17)) : 6;
+        FunctionObjectContext context{caseDir, name, timePrecision};
+        const auto object = makeFunctionObject(type, *dict, context);
+        for (const auto& line : dict->settings()) log::info("  {}", line);
         for (const auto& t : times) {
           log::info("Time = {}", t.name);
           const io::ParticleFileData particles = io::readParticles(caseDir / t.name / "particles.vtp");
@@ -43,7 +59,7 @@ int postProcessUtilityMain(int argc, char** argv, const std::string& type, const
         }
         object->end();
         log::info("End: {} time{} processed; output in {}", times.size(), times.size() == 1 ? "" : "s",
-                  (caseDir / "postProcessing" / type).string());
+                  (caseDir / "postProcessing" / name).string());
         return exitCode::ok;
       },
       {{"time", "RANGE", "times to process: 0.3 | 0.1:0.5 | :0.2 | 1: | a comma-separated list"},

@@ -1,7 +1,8 @@
 #pragma once
-// The whole of a post-processing application (waveFront, surfaceExtract, probes): reads
-// system/<type>Dict (or -dict FILE), makes the function object of that type and runs it over
-// the selected time directories (-time RANGE, -latestTime; default all), then end().
+// The whole of a post-processing application (waveFront, surfaceExtract, probes): reads its
+// settings (-dict FILE, else system/<type>Dict, else the entry of that type in controlDict's
+// functions), makes the function object of that type and runs it over the selected time
+// directories (-time RANGE, -latestTime; default all), then end().
 #include <string>
 
 namespace sph::postProcess {

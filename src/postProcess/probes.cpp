@@ -1,11 +1,468 @@
-// Placeholder until the probes function object lands (issue 4, in progress).
+#include "postProcess/probes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+#include <fmt/format.h>
+
 #include "core/errors.h"
-#include "postProcess/functionObject.h"
+#include "core/log.h"
+#include "core/vector.h"
+#include "models/modelSettings.h"
+
+namespace fs = std::filesystem;
 
 namespace sph::postProcess {
 
-std::unique_ptr<FunctionObject> makeProbes(const Dictionary&, const FunctionObjectContext&) {
-  throw InputError("probes is not implemented yet");
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// The fluid indicator of a full kernel support is 1; the surface is where half of it is water.
+constexpr double surfaceIndicator = 0.5;
+// A gauge line sampled more finely than this many points is a mistake in searchStep.
+constexpr double maxSamplesPerGauge = 1.0e6;
+
+// The points of dict's key, each a list of one of the given lengths (absent key: none). where
+// receives "<file>:<line>: <scope.key>[i]" of each point, for errors found at the first time.
+std::vector<std::vector<double>> readPointList(const Dictionary& dict, const std::string& key,
+                                               const std::vector<std::size_t>& lengths,
+                                               std::vector<std::string>& where) {
+  if (!dict.found(key)) return {};
+  auto points = dict.scalarLists(key, lengths);
+  for (std::size_t i = 0; i < points.size(); ++i) where.push_back(dict.whereElement(key, i));
+  return points;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fluid particles bucketed in a grid of cells at least one kernel support wide, so that the
+// neighbours of a point lie in its cell and the adjacent ones.
+
+template <int Dim, class Kernel>
+class FluidSampler {
+ public:
+  static constexpr int dimension = Dim;
+
+  FluidSampler(const io::ParticleFileData& particles, const Kernel& kernel)
+      : particles_(particles), kernel_(kernel) {
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      if (particles.kind[i] != 0) continue;
+      fluid_.push_back(static_cast<std::uint32_t>(i));
+      position_.push_back(fromXyz<Dim>(particles.position[i]));
+      volume_.push_back(particles.mass[i] / particles.density[i]);
+    }
+    buildGrid();
+  }
+
+  // Shepard-normalised pressure and velocity at x; NaN without fluid within the support.
+  ProbeValue interpolate(const Vec<Dim>& x) const {
+    gather(x);
+    double weight = 0, p = 0;
+    io::Vec3 U{0, 0, 0};
+    for (const auto& [j, w] : near_) {
+      const double vw = volume_[j] * w;
+      const std::uint32_t i = fluid_[j];
+      weight += vw;
+      p += particles_.pressure[i] * vw;
+      for (int d = 0; d < 3; ++d) U[d] += particles_.velocity[i][d] * vw;
+    }
+    if (near_.empty() || weight <= 0) return {nan, {nan, nan, nan}};
+    for (double& u : U) u /= weight;
+    return {p / weight, U};
+  }
+
+  // c(x) = sum_j V_j W(x - x_j): 1 inside the water, about 1/2 at its surface, 0 in the air.
+  double indicator(const Vec<Dim>& x) const {
+    gather(x);
+    double c = 0;
+    for (const auto& [j, w] : near_) c += volume_[j] * w;
+    return c;
+  }
+
+  // z of the last downward crossing of c = 1/2 going up from the bed at the station; NaN if c
+  // never reaches 1/2 there.
+  double waterLevel(double x, double y, double searchStep, double zMax) const {
+    Vec<Dim> point = Vec<Dim>::Zero();
+    point[0] = x;
+    if constexpr (Dim == 3) point[1] = y;
+    const double bed = particles_.bedLevel;
+    // No fluid can count above the highest particle near the line plus one support.
+    const double top = std::min(highestFluidNear(point) + kernel_.support, zMax);
+    if (!(top > bed)) return nan;
+    const long samples = static_cast<long>(std::ceil((top - bed) / searchStep));
+    double level = nan;
+    point[Dim - 1] = bed;
+    double below = indicator(point);
+    for (long k = 1; k <= samples; ++k) {
+      const double z = bed + static_cast<double>(k) * searchStep;
+      point[Dim - 1] = z;
+      const double c = indicator(point);
+      if (below >= surfaceIndicator && c < surfaceIndicator) {
+        level = z - searchStep * (surfaceIndicator - c) / (below - c);
+      }
+      below = c;
+    }
+    return level;
+  }
+
+ private:
+  void buildGrid() {
+    if (position_.empty()) return;
+    Vec<Dim> lo = position_[0], hi = position_[0];
+    for (const auto& x : position_) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    origin_ = lo;
+    // Wider cells where the fluid is sparse in a large box (a splash far away), so that the
+    // grid never has many more cells than particles.
+    cellSize_ = kernel_.support;
+    const double maxCells = 4.0 * static_cast<double>(position_.size()) + 64.0;
+    for (;;) {
+      double total = 1;
+      for (int d = 0; d < Dim; ++d) total *= std::floor((hi[d] - lo[d]) / cellSize_) + 1;
+      if (total <= maxCells) break;
+      cellSize_ *= 2;
+    }
+    for (int d = 0; d < Dim; ++d) {
+      cells_[d] = static_cast<long>(std::floor((hi[d] - lo[d]) / cellSize_)) + 1;
+    }
+    long total = 1;
+    for (int d = 0; d < Dim; ++d) total *= cells_[d];
+    // Counting sort by cell: within a cell the fluid stays in particle order.
+    std::vector<std::uint32_t> cellOf(position_.size());
+    cellStart_.assign(static_cast<std::size_t>(total) + 1, 0);
+    for (std::size_t j = 0; j < position_.size(); ++j) {
+      cellOf[j] = static_cast<std::uint32_t>(linearCell(cellCoordinates(position_[j])));
+      ++cellStart_[cellOf[j] + 1];
+    }
+    for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+    entries_.resize(position_.size());
+    std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t j = 0; j < position_.size(); ++j) {
+      entries_[fill[cellOf[j]]++] = static_cast<std::uint32_t>(j);
+    }
+  }
+
+  std::array<long, Dim> cellCoordinates(const Vec<Dim>& x) const {
+    std::array<long, Dim> c{};
+    for (int d = 0; d < Dim; ++d) {
+      const double f = std::floor((x[d] - origin_[d]) / cellSize_);
+      // Clamped well outside the grid, so that far points neither overflow nor find cells.
+      c[d] = static_cast<long>(std::clamp(f, -2.0, static_cast<double>(cells_[d]) + 1.0));
+    }
+    return c;
+  }
+
+  long linearCell(const std::array<long, Dim>& c) const {
+    long index = 0;
+    for (int d = Dim - 1; d >= 0; --d) index = index * cells_[d] + c[d];
+    return index;
+  }
+
+  // Calls visit(j) for every fluid particle in the cells around x (in the whole column of cells
+  // when wholeVertical).
+  template <class Visit>
+  void forCellsAround(const Vec<Dim>& x, bool wholeVertical, Visit&& visit) const {
+    if (position_.empty()) return;
+    const auto centre = cellCoordinates(x);
+    std::array<long, Dim> lo{}, hi{};
+    for (int d = 0; d < Dim; ++d) {
+      const bool wholeAxis = wholeVertical && d == Dim - 1;
+      lo[d] = wholeAxis ? 0 : std::max(centre[d] - 1, 0L);
+      hi[d] = wholeAxis ? cells_[d] - 1 : std::min(centre[d] + 1, cells_[d] - 1);
+      if (lo[d] > hi[d]) return;
+    }
+    std::array<long, Dim> c = lo;
+    for (;;) {
+      const long cell = linearCell(c);
+      for (std::uint32_t e = cellStart_[cell]; e < cellStart_[cell + 1]; ++e) visit(entries_[e]);
+      int d = 0;
+      while (d < Dim && ++c[d] > hi[d]) {
+        c[d] = lo[d];
+        ++d;
+      }
+      if (d == Dim) break;
+    }
+  }
+
+  // The fluid within the support of x with their kernel values, in particle order (sorting
+  // makes the sums independent of the grid).
+  void gather(const Vec<Dim>& x) const {
+    near_.clear();
+    forCellsAround(x, false, [&](std::uint32_t j) {
+      const double r2 = (x - position_[j]).squaredNorm();
+      if (r2 < kernel_.support2) near_.emplace_back(j, kernel_.W(std::sqrt(r2)));
+    });
+    std::sort(near_.begin(), near_.end());
+  }
+
+  double highestFluidNear(const Vec<Dim>& station) const {
+    double highest = -std::numeric_limits<double>::infinity();
+    forCellsAround(station, true, [&](std::uint32_t j) {
+      double horizontal2 = 0;
+      for (int d = 0; d < Dim - 1; ++d) {
+        horizontal2 += (position_[j][d] - station[d]) * (position_[j][d] - station[d]);
+      }
+      if (horizontal2 < kernel_.support2) highest = std::max(highest, position_[j][Dim - 1]);
+    });
+    return highest;
+  }
+
+  const io::ParticleFileData& particles_;
+  Kernel kernel_;
+  std::vector<std::uint32_t> fluid_;  // particle index of each fluid particle
+  std::vector<Vec<Dim>> position_;
+  std::vector<double> volume_;  // m / rho
+  Vec<Dim> origin_ = Vec<Dim>::Zero();
+  double cellSize_ = 1;
+  std::array<long, Dim> cells_{};
+  std::vector<std::uint32_t> cellStart_, entries_;
+  mutable std::vector<std::pair<std::uint32_t, double>> near_;
+};
+
+// Calls work(sampler) with the sampler of the particles' dimension and the case's kernel.
+template <class Work>
+void withSampler(const io::ParticleFileData& particles, const SphInterpolation& k, Work&& work) {
+  if (!(particles.dx > 0)) throw InputError("probes: the particles carry no spacing dx");
+  const double h = k.hdx * particles.dx;
+  if (particles.dimension == 2) {
+    if (k.kernel == KernelType::wendlandC2) {
+      work(FluidSampler<2, WendlandC2<2>>(particles, WendlandC2<2>(h)));
+    } else {
+      work(FluidSampler<2, CubicSpline<2>>(particles, CubicSpline<2>(h)));
+    }
+  } else {
+    if (k.kernel == KernelType::wendlandC2) {
+      work(FluidSampler<3, WendlandC2<3>>(particles, WendlandC2<3>(h)));
+    } else {
+      work(FluidSampler<3, CubicSpline<3>>(particles, CubicSpline<3>(h)));
+    }
+  }
+}
+
+std::string formatNumber(double v) {
+  return fmt::format("{:.10g}", v);
+}
+
+// Right-aligned columns of OpenFOAM's probe files.
+constexpr int columnWidth = 17;
+
+std::string column(const std::string& text) {
+  return fmt::format(" {:>{}}", text, columnWidth);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+SphInterpolation readInterpolation(const fs::path& caseDir) {
+  SphInterpolation k;
+  const fs::path schemes = caseDir / "system" / "sphSchemes";
+  if (!fs::exists(schemes)) return k;
+  const ModelSettings models = readModelSettings(Dictionary::read(schemes));
+  k.kernel = models.kernel;
+  k.hdx = models.hdx;
+  return k;
+}
+
+std::vector<double> waterLevels(const io::ParticleFileData& particles,
+                                const std::vector<std::array<double, 2>>& stations,
+                                const SphInterpolation& k, double searchStep) {
+  std::vector<double> levels;
+  withSampler(particles, k, [&](const auto& sampler) {
+    for (const auto& s : stations) {
+      levels.push_back(sampler.waterLevel(s[0], s[1], searchStep, particles.domainMax[2]));
+    }
+  });
+  return levels;
+}
+
+double waterLevel(const io::ParticleFileData& particles, double x, double y,
+                  const SphInterpolation& k) {
+  return waterLevels(particles, {{x, y}}, k, particles.dx / 10)[0];
+}
+
+std::vector<ProbeValue> interpolateFluid(const io::ParticleFileData& particles,
+                                         const std::vector<io::Vec3>& points,
+                                         const SphInterpolation& k) {
+  std::vector<ProbeValue> values;
+  withSampler(particles, k, [&](const auto& sampler) {
+    constexpr int dim = std::decay_t<decltype(sampler)>::dimension;
+    for (const auto& x : points) values.push_back(sampler.interpolate(fromXyz<dim>(x)));
+  });
+  return values;
+}
+
+Probes::Probes(const Dictionary& dict, const FunctionObjectContext& context)
+    : FunctionObject(context) {
+  std::vector<std::string> allowed = commonFunctionKeys;
+  allowed.insert(allowed.end(), {"fields", "probeLocations", "gauges", "searchStep"});
+  dict.allowOnly(allowed);
+
+  const std::vector<std::string> knownFields = {"p", "U"};
+  const std::vector<std::string> fields =
+      dict.found("fields") ? dict.wordList("fields", knownFields) : knownFields;
+  writePressure_ = std::find(fields.begin(), fields.end(), "p") != fields.end();
+  writeVelocity_ = std::find(fields.begin(), fields.end(), "U") != fields.end();
+
+  for (const auto& p :
+       readPointList(dict, "probeLocations", {3}, probeWhere_)) {
+    probes_.push_back({p[0], p[1], p[2]});
+  }
+  for (const auto& g :
+       readPointList(dict, "gauges", {2, 3}, gaugeWhere_)) {
+    gauges_.push_back({g[0], g[1]});
+  }
+  if (probes_.empty() && gauges_.empty()) {
+    dict.fail("probeLocations",
+              "nothing to sample: give probeLocations (points [x, y, z]), gauges (stations "
+              "[x, y]) or both");
+  }
+  if (!probes_.empty() && !writePressure_ && !writeVelocity_) {
+    dict.fail("fields", "no field to write at the probeLocations; list p, U or both");
+  }
+  if (dict.found("searchStep")) {
+    searchStep_ = dict.scalar("searchStep", Bounds::positive());
+    searchStepWhere_ = dict.where("searchStep");
+  }
+  dictWhere_ = dict.where();
+  interpolation_ = readInterpolation(context.caseDir);
+
+  // Defaults the settings log cannot show (wordList has no default; dx is known later).
+  if (!dict.found("fields")) log::info("  fields: [p, U] (default)");
+  if (!gauges_.empty() && !searchStep_) log::info("  searchStep: dx/10 (default)");
+}
+
+void Probes::checkAgainstCase(const io::ParticleFileData& particles, double searchStep) const {
+  const auto& lo = particles.domainMin;
+  const auto& hi = particles.domainMax;
+  const std::string domain = fmt::format(
+      "({} {} {}) - ({} {} {})", formatNumber(lo[0]), formatNumber(lo[1]), formatNumber(lo[2]),
+      formatNumber(hi[0]), formatNumber(hi[1]), formatNumber(hi[2]));
+  const auto plane = [&](double y) {
+    return particles.dimension == 2 && y != 0 ? " (a 2D case lives in the x-z plane: y = 0)" : "";
+  };
+  for (std::size_t i = 0; i < probes_.size(); ++i) {
+    const auto& x = probes_[i];
+    bool inside = true;
+    for (int d = 0; d < 3; ++d) inside = inside && x[d] >= lo[d] && x[d] <= hi[d];
+    if (!inside) {
+      throw InputError(fmt::format(
+          "{}: probe point ({} {} {}) is outside the domain of the case {}{}", probeWhere_[i],
+          formatNumber(x[0]), formatNumber(x[1]), formatNumber(x[2]), domain, plane(x[1])));
+    }
+  }
+  for (std::size_t i = 0; i < gauges_.size(); ++i) {
+    const auto& g = gauges_[i];
+    if (g[0] < lo[0] || g[0] > hi[0] || g[1] < lo[1] || g[1] > hi[1]) {
+      throw InputError(
+          fmt::format("{}: gauge station ({} {}) is outside the domain of the case {}{}",
+                      gaugeWhere_[i], formatNumber(g[0]), formatNumber(g[1]), domain, plane(g[1])));
+    }
+  }
+  const double lineLength = particles.domainMax[2] - particles.bedLevel;
+  if (!gauges_.empty() && lineLength / searchStep > maxSamplesPerGauge) {
+    throw InputError(fmt::format(
+        "{}: searchStep: {} m would sample a gauge {:.3g} times from the bed to the top of the "
+        "domain ({} m); at most {:.0e}",
+        searchStep_ ? searchStepWhere_ : dictWhere_, searchStep, lineLength / searchStep,
+        formatNumber(lineLength), maxSamplesPerGauge));
+  }
+}
+
+void Probes::openFiles(double firstTime) {
+  const fs::path dir = outputDirectory(firstTime);
+  const auto open = [](std::ofstream& out, const fs::path& file, const std::string& header) {
+    out.open(file, std::ios::out | std::ios::trunc);
+    out << header;
+    out.flush();
+    if (!out) throw InputError(fmt::format("{}: cannot write the file", file.string()));
+  };
+  // OpenFOAM's layout: one comment line per location, then the column titles.
+  std::string probeHeader;
+  for (std::size_t i = 0; i < probes_.size(); ++i) {
+    const auto& x = probes_[i];
+    probeHeader += fmt::format("# Probe {} ({} {} {})\n", i, formatNumber(x[0]), formatNumber(x[1]),
+                               formatNumber(x[2]));
+  }
+  probeHeader += fmt::format("#{:>{}}", "Probe", columnWidth - 1);
+  for (std::size_t i = 0; i < probes_.size(); ++i) probeHeader += column(std::to_string(i));
+  probeHeader += fmt::format("\n#{:>{}}\n", "Time", columnWidth - 1);
+
+  if (!probes_.empty() && writePressure_) {
+    pressureFile_ = dir / "p";
+    open(pressureOut_, pressureFile_, probeHeader);
+  }
+  if (!probes_.empty() && writeVelocity_) {
+    velocityFile_ = dir / "U";
+    open(velocityOut_, velocityFile_, probeHeader);
+  }
+  if (!gauges_.empty()) {
+    std::string header;
+    for (std::size_t i = 0; i < gauges_.size(); ++i) {
+      header += fmt::format("# Gauge {} ({} {})\n", i, formatNumber(gauges_[i][0]),
+                            formatNumber(gauges_[i][1]));
+    }
+    header += fmt::format("#{:>{}}", "Gauge", columnWidth - 1);
+    for (std::size_t i = 0; i < gauges_.size(); ++i) header += column(std::to_string(i));
+    header += fmt::format("\n#{:>{}}\n", "Time", columnWidth - 1);
+    heightFile_ = dir / "height";
+    open(heightOut_, heightFile_, header);
+  }
+}
+
+void Probes::writeRow(std::ofstream& out, const fs::path& file, const std::string& row) const {
+  out << row << '\n';
+  out.flush();
+  if (!out) throw InputError(fmt::format("{}: cannot write the file", file.string()));
+}
+
+void Probes::execute(const io::ParticleFileData& particles) {
+  const double step = searchStep_.value_or(particles.dx / 10);
+  if (!started_) {
+    checkAgainstCase(particles, step);
+    openFiles(particles.time);
+    started_ = true;
+  }
+
+  std::vector<ProbeValue> values;
+  std::vector<double> heights;
+  withSampler(particles, interpolation_, [&](const auto& sampler) {
+    constexpr int dim = std::decay_t<decltype(sampler)>::dimension;
+    for (const auto& x : probes_) values.push_back(sampler.interpolate(fromXyz<dim>(x)));
+    for (const auto& g : gauges_) {
+      heights.push_back(sampler.waterLevel(g[0], g[1], step, particles.domainMax[2]) -
+                        particles.bedLevel);
+    }
+  });
+
+  const std::string time = fmt::format("{:>{}}", formatNumber(particles.time), columnWidth);
+  if (pressureOut_.is_open()) {
+    std::string row = time;
+    for (const auto& v : values) row += column(formatNumber(v.p));
+    writeRow(pressureOut_, pressureFile_, row);
+  }
+  if (velocityOut_.is_open()) {
+    std::string row = time;
+    for (const auto& v : values) {
+      row += column(fmt::format("({} {} {})", formatNumber(v.U[0]), formatNumber(v.U[1]),
+                                formatNumber(v.U[2])));
+    }
+    writeRow(velocityOut_, velocityFile_, row);
+  }
+  if (heightOut_.is_open()) {
+    std::string row = time;
+    for (const double h : heights) row += column(formatNumber(h));
+    writeRow(heightOut_, heightFile_, row);
+  }
+}
+
+std::unique_ptr<FunctionObject> makeProbes(const Dictionary& dict,
+                                           const FunctionObjectContext& context) {
+  return std::make_unique<Probes>(dict, context);
 }
 
 }  // namespace sph::postProcess

@@ -35,6 +35,7 @@ double parseTime(const std::string& text, const std::string& range) {
 
 std::vector<Interval> parseRange(const std::string& range) {
   std::vector<Interval> out;
+  if (!range.empty() && range.back() == ',') throw InputError(fmt::format("-time '{}': empty item", range));
   std::stringstream items(range);
   const double inf = std::numeric_limits<double>::infinity();
   for (std::string item; std::getline(items, item, ',');) {

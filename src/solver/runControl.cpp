@@ -56,11 +56,7 @@ RunControl readRunControl(const Dictionary& dict) {
   c.timePrecision = static_cast<int>(dict.integer("timePrecision", 6, 1, 17));
   c.runTimeModifiable = dict.boolean("runTimeModifiable", true);
 
-  const Dictionary functions = dict.optionalSubDict("functions");
-  if (!functions.keys().empty()) {
-    functions.fail(functions.keys().front(),
-                   "no function objects are available in this version; remove the entry");
-  }
+  // functions: read by FunctionObjectList.
   return c;
 }
 

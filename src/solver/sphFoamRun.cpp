@@ -24,6 +24,7 @@
 #include "models/modelSettings.h"
 #include "models/motion.h"
 #include "solver/caseState.h"
+#include "solver/functionObjectList.h"
 #include "solver/runControl.h"
 #include "solver/simulation.h"
 
@@ -53,6 +54,7 @@ struct CaseInput {
   FluidProperties fluid;
   ModelSettings models;
   std::optional<Dictionary> motionDict;
+  FunctionObjectList functions;
 };
 
 // Picks the start time directory as controlDict's startFrom says.
@@ -83,6 +85,7 @@ CaseInput readCase(const fs::path& caseDir) {
   const Dictionary controlDict = Dictionary::read(controlFile);
   in.control = readRunControl(controlDict);
   in.controlDictStamp = fs::last_write_time(controlFile);
+  in.functions = FunctionObjectList(controlDict, caseDir, in.control.timePrecision);
 
   const io::TimeDirectory start = startDirectory(caseDir, in.control, controlFile.string());
   const fs::path startDir = caseDir / start.name;
@@ -140,6 +143,7 @@ class TimeLoop {
     log::settings("Active models:", in_.models.describe(in_.start.dx));
     log::info("Threads: {}", omp_get_max_threads());
     log::info("Starting time loop at t = {} (step {})\n", sim_->time(), sim_->stepIndex());
+    in_.functions.executeStart(in_.start);
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -178,16 +182,19 @@ class TimeLoop {
         exitCode = exitCode::breakdown;
         break;
       }
-      if (isWriteStep()) {
+      const bool writeStep = isWriteStep();
+      if (writeStep) {
         write();
         reportProgress(wallStart);
-        if (in_.control.stopAt == RunControl::StopAt::nextWrite) {
-          log::info("\nstopAt nextWrite: stopped at t = {}", sim_->time());
-          break;
-        }
+      }
+      runFunctionObjects(writeStep);
+      if (writeStep && in_.control.stopAt == RunControl::StopAt::nextWrite) {
+        log::info("\nstopAt nextWrite: stopped at t = {}", sim_->time());
+        break;
       }
     }
     finishWriting();
+    in_.functions.end();
 
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -251,16 +258,30 @@ class TimeLoop {
 
   void write() { fillAndWrite(sim_->particles(), {sim_->time(), sim_->stepIndex(), lastDeltaT_}); }
 
+  // The function objects due after this step, on the state as it is (or would be) written.
+  void runFunctionObjects(bool writeStep) {
+    if (in_.functions.empty()) return;
+    in_.functions.execute(sim_->time(), sim_->stepIndex(), writeStep,
+                          [&]() -> const io::ParticleFileData& {
+                            if (!writeStep) fillState(sim_->particles(), sim_->time());
+                            return metadata_;  // write() has just filled it on a write step
+                          });
+  }
+
+  void fillState(const ParticleSet<Dim>& particles, double time) {
+    const Tait& eos = sim_->equationOfState();
+    io::fillParticleData(
+        particles, [&](double rho) { return eos.pressure(rho); }, metadata_);
+    metadata_.time = time;
+  }
+
   // The current state, unless it is on disk already (just written, or the start state).
   void writeIfNew() {
     if (lastWrittenTime_ != sim_->time()) write();
   }
 
   void fillAndWrite(const ParticleSet<Dim>& particles, const TimeState& time) {
-    const Tait& eos = sim_->equationOfState();
-    io::fillParticleData(
-        particles, [&](double rho) { return eos.pressure(rho); }, metadata_);
-    metadata_.time = time.value;
+    fillState(particles, time.value);
     // A name already taken by another time of this run (too few digits for the step) gets
     // more digits rather than overwriting it, as OpenFOAM does.
     while (true) {
@@ -314,10 +335,7 @@ class TimeLoop {
     const TimeState good{sim_->previousTime(), sim_->previousStepIndex(), lastDeltaT_};
     if (lastWrittenTime_ != good.value) fillAndWrite(sim_->previousState(), good);
     finishWriting();
-    const Tait& eos = sim_->equationOfState();
-    io::fillParticleData(
-        sim_->particles(), [&](double rho) { return eos.pressure(rho); }, metadata_);
-    metadata_.time = sim_->time();
+    fillState(sim_->particles(), sim_->time());
     const fs::path failed = writeFailedState(
         in_.caseDir, metadata_, {sim_->time(), sim_->stepIndex(), lastDeltaT_}, writeSettings_);
     fmt::print(stderr,

@@ -878,3 +878,30 @@ TEST(DictionarySettingsTest, FailedReadsAreNotRecorded) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DictionaryScalarLists, PointsWithLinesInErrors) {
+  const sph::Dictionary d = sph::Dictionary::parse(
+      "points:\n  - [0, 0, 1]\n  - [0.5, 0, 2.5]\nbad:\n  - [1, 2, 3]\n  - [1, x, 3]\nshort: [[1, 2]]\n"
+      "flat: [1, 2, 3]\n",
+      "probesDict");
+  const auto points = d.scalarLists("points", {3});
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[1], (std::vector<double>{0.5, 0.0, 2.5}));
+  EXPECT_EQ(d.whereElement("points", 1), "probesDict:3: points[1]");
+  const auto message = [&](const std::string& key) {
+    try {
+      d.scalarLists(key, {3});
+    } catch (const sph::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("bad"), "probesDict:6: bad[1][1]: expected a number, got 'x'");
+  EXPECT_EQ(message("short"), "probesDict:7: short[0]: expected a list of 3 numbers, got '[1, 2]'");
+  EXPECT_NE(message("flat").find("flat[0]: expected a list of 3 numbers, got '1'"), std::string::npos)
+      << message("flat");
+}
+
+}  // namespace

@@ -6,6 +6,7 @@ int main(int argc, char** argv) {
   return sph::postProcess::postProcessUtilityMain(
       argc, argv, "surfaceExtract",
       "Extracts the free surface: an SPH-interpolated fluid indicator on a background grid, "
-      "contoured by VTK; writes postProcessing/surfaceExtract/<first time>/<time>/surface.vtp and "
-      "surface.pvd. Settings: system/surfaceExtractDict.");
+      "contoured by VTK; writes postProcessing/surfaceExtract/<time>/surface.vtp and "
+      "postProcessing/surfaceExtract/surface.pvd (with freeSurface: true also the free-surface "
+      "particles, freeSurface.vtp). Settings: system/surfaceExtractDict.");
 }

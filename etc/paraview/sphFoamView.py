@@ -1,0 +1,69 @@
+"""ParaView macro / script for an sphFoam case: the particles coloured by velocity magnitude
+(boundary particles grey), the free surface of surfaceExtract on top, and the time.
+
+    cd <case> && paraview --script=$SPHFOAM_DIR/etc/paraview/sphFoamView.py
+    or: Macros > Import new macro... (then the case is $SPHFOAM_CASE or the current directory)
+"""
+import os
+
+from paraview.simple import (AnnotateTime, Calculator, ColorBy, GetActiveViewOrCreate,
+                             GetAnimationScene, GetColorTransferFunction, PVDReader, Render, Show,
+                             Threshold)
+
+case = os.environ.get("SPHFOAM_CASE", os.getcwd())
+particles_file = os.path.join(case, "particles.pvd")
+if not os.path.exists(particles_file):
+    raise RuntimeError(particles_file + " not found: run sphFoam in the case, or set SPHFOAM_CASE")
+
+view = GetActiveViewOrCreate("RenderView")
+particles = PVDReader(registrationName="particles", FileName=particles_file)
+speed = Calculator(registrationName="|U|", Input=particles)
+speed.ResultArrayName = "|U|"
+speed.Function = "mag(velocity)"
+
+# Fluid (kind 0) coloured by |U|; boundaries (kind 1, 2) grey.
+fluid = Threshold(registrationName="fluid", Input=speed)
+fluid.Scalars = ["POINTS", "kind"]
+fluid.LowerThreshold = 0
+fluid.UpperThreshold = 0
+fluid_display = Show(fluid, view)
+fluid_display.Representation = "Points"
+fluid_display.PointSize = 3
+fluid_display.RenderPointsAsSpheres = 1
+ColorBy(fluid_display, ("POINTS", "|U|"))
+GetColorTransferFunction("|U|").ApplyPreset("Jet", True)
+fluid_display.SetScalarBarVisibility(view, True)
+
+walls = Threshold(registrationName="boundaries", Input=particles)
+walls.Scalars = ["POINTS", "kind"]
+walls.LowerThreshold = 1
+walls.UpperThreshold = 2
+walls_display = Show(walls, view)
+walls_display.Representation = "Points"
+walls_display.PointSize = 3
+walls_display.RenderPointsAsSpheres = 1
+ColorBy(walls_display, None)
+walls_display.AmbientColor = walls_display.DiffuseColor = [0.45, 0.45, 0.45]
+
+surface_file = os.path.join(case, "postProcessing", "surfaceExtract", "surface.pvd")
+if os.path.exists(surface_file):
+    surface = PVDReader(registrationName="free surface", FileName=surface_file)
+    surface_display = Show(surface, view)
+    ColorBy(surface_display, None)
+    surface_display.AmbientColor = surface_display.DiffuseColor = [0.0, 0.0, 0.0]
+    surface_display.LineWidth = 3
+
+time_label = AnnotateTime(registrationName="time")
+time_label.Format = "t = {time:.3f} s"
+Show(time_label, view)
+
+# 2D cases live in the x-z plane: look along +y with z up.
+bounds = particles.GetDataInformation().GetBounds()
+if bounds[3] - bounds[2] < 1e-12:
+    view.CameraPosition = [0.5 * (bounds[0] + bounds[1]), -10.0, 0.5 * (bounds[4] + bounds[5])]
+    view.CameraFocalPoint = [0.5 * (bounds[0] + bounds[1]), 0.0, 0.5 * (bounds[4] + bounds[5])]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraParallelProjection = 1
+view.ResetCamera()
+GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+Render()

@@ -1,0 +1,176 @@
+"""Renders one time of an sphFoam case to PNG with VTK: the particles coloured by velocity
+magnitude (boundary particles grey), the free surface of surfaceExtract on top when it exists,
+and the time in a corner. Run through bin/sphRender, which provides the X server (Xvfb) that
+Debian's VTK needs even off screen.
+
+    python3 renderCase.py CASE_DIR TIME_DIR OUTPUT.png [WIDTH HEIGHT]
+"""
+import math
+import os
+import sys
+
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+
+def fail(message):
+    sys.stderr.write("sphRender: error: " + message + "\n")
+    sys.exit(1)
+
+
+def read_polydata(path):
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    if data is None or data.GetNumberOfPoints() == 0:
+        fail(path + ": no points (missing, truncated or not a VTK PolyData file)")
+    return data
+
+
+def main():
+    if len(sys.argv) not in (4, 6):
+        fail("usage: renderCase.py CASE_DIR TIME_DIR OUTPUT.png [WIDTH HEIGHT]")
+    case_dir, time_name, output = sys.argv[1:4]
+    width, height = (int(sys.argv[4]), int(sys.argv[5])) if len(sys.argv) == 6 else (1600, 700)
+    particles = read_polydata(os.path.join(case_dir, time_name, "particles.vtp"))
+    point_data = particles.GetPointData()
+    for name in ("velocity", "kind"):
+        if point_data.GetArray(name) is None:
+            fail(os.path.join(case_dir, time_name, "particles.vtp") + ": array '" + name + "' missing")
+
+    # |U| of fluid particles; boundary particles drawn apart in grey.
+    velocity = vtk_to_numpy(point_data.GetArray("velocity"))
+    speed = vtk.vtkDoubleArray()
+    speed.SetName("speed")
+    for u in velocity:
+        speed.InsertNextValue(math.sqrt(float(u[0] ** 2 + u[1] ** 2 + u[2] ** 2)))
+    particles.GetPointData().AddArray(speed)
+
+    def subset(keep_fluid):
+        selection = vtk.vtkThreshold()
+        selection.SetInputData(particles)
+        selection.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS, "kind")
+        if keep_fluid:
+            selection.SetLowerThreshold(0)
+            selection.SetUpperThreshold(0)
+        else:
+            selection.SetLowerThreshold(1)
+            selection.SetUpperThreshold(2)
+        selection.SetThresholdFunction(vtk.vtkThreshold.THRESHOLD_BETWEEN)
+        geometry = vtk.vtkGeometryFilter()
+        geometry.SetInputConnection(selection.GetOutputPort())
+        geometry.Update()
+        return geometry.GetOutput()
+
+    fluid, boundary = subset(True), subset(False)
+    max_speed = max(float(speed.GetRange()[1]), 1e-6) if fluid.GetNumberOfPoints() else 1.0
+
+    renderer = vtk.vtkRenderer()
+    renderer.SetBackground(1.0, 1.0, 1.0)
+    lut = vtk.vtkLookupTable()
+    lut.SetHueRange(0.667, 0.0)  # blue (still) to red (fast)
+    lut.SetTableRange(0.0, max_speed)
+    lut.Build()
+
+    def points_actor(data, point_size, colour=None):
+        mapper = vtk.vtkPolyDataMapper()
+        mapper.SetInputData(data)
+        if colour is None:
+            mapper.SetScalarModeToUsePointFieldData()
+            mapper.SelectColorArray("speed")
+            mapper.SetLookupTable(lut)
+            mapper.SetScalarRange(0.0, max_speed)
+            mapper.ScalarVisibilityOn()
+        else:
+            mapper.ScalarVisibilityOff()
+        actor = vtk.vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetRepresentationToPoints()
+        actor.GetProperty().SetPointSize(point_size)
+        actor.GetProperty().RenderPointsAsSpheresOn()
+        if colour is not None:
+            actor.GetProperty().SetColor(*colour)
+        return actor
+
+    bounds = particles.GetBounds()
+    extent = max(bounds[1] - bounds[0], bounds[5] - bounds[4], 1e-9)
+    dx_field = particles.GetFieldData().GetArray("dx")
+    dx = float(dx_field.GetValue(0)) if dx_field is not None else extent / 400.0
+    point_size = max(1.5, 0.9 * dx / extent * width)
+    renderer.AddActor(points_actor(fluid, point_size))
+    renderer.AddActor(points_actor(boundary, point_size, (0.45, 0.45, 0.45)))
+
+    # The free surface of the same time, if surfaceExtract wrote one.
+    surface_file = os.path.join(case_dir, "postProcessing", "surfaceExtract", time_name, "surface.vtp")
+    if os.path.exists(surface_file):
+        surface = read_polydata(surface_file)
+        mapper = vtk.vtkPolyDataMapper()
+        mapper.SetInputData(surface)
+        mapper.ScalarVisibilityOff()
+        actor = vtk.vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetColor(0.0, 0.0, 0.0)
+        actor.GetProperty().SetLineWidth(2.5)
+        renderer.AddActor(actor)
+
+    bar = vtk.vtkScalarBarActor()
+    bar.SetLookupTable(lut)
+    bar.SetTitle("|U| (m/s)")
+    bar.SetNumberOfLabels(5)
+    bar.SetOrientationToHorizontal()
+    bar.SetPosition(0.62, 0.04)
+    bar.SetWidth(0.33)
+    bar.SetHeight(0.12)
+    bar.GetTitleTextProperty().SetColor(0, 0, 0)
+    bar.GetLabelTextProperty().SetColor(0, 0, 0)
+    renderer.AddActor2D(bar)
+
+    time_value = particles.GetFieldData().GetArray("TimeValue")
+    label = "t = %.4g s" % (float(time_value.GetValue(0)) if time_value is not None else float(time_name))
+    text = vtk.vtkTextActor()
+    text.SetInput(label + "   " + os.path.basename(os.path.abspath(case_dir)))
+    text.GetTextProperty().SetFontSize(max(14, height // 28))
+    text.GetTextProperty().SetColor(0, 0, 0)
+    text.SetPosition(12, height - max(14, height // 28) - 16)
+    renderer.AddActor2D(text)
+
+    # 2D cases live in the x-z plane: look along +y with z up; 3D from an oblique angle.
+    camera = renderer.GetActiveCamera()
+    centre = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2]
+    is2d = bounds[3] - bounds[2] < 1e-12
+    if is2d:
+        camera.SetFocalPoint(*centre)
+        camera.SetPosition(centre[0], centre[1] - 10 * extent, centre[2])
+        camera.SetViewUp(0, 0, 1)
+        camera.ParallelProjectionOn()
+    else:
+        camera.SetFocalPoint(*centre)
+        camera.SetPosition(centre[0] + extent, centre[1] - 1.5 * extent, centre[2] + extent)
+        camera.SetViewUp(0, 0, 1)
+    renderer.ResetCamera()
+    if is2d:
+        aspect = width / float(height)
+        half_width = 0.55 * (bounds[1] - bounds[0])
+        half_height = 0.6 * (bounds[5] - bounds[4])
+        camera.SetParallelScale(max(half_height, half_width / aspect))
+
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.AddRenderer(renderer)
+    window.SetSize(width, height)
+    window.Render()
+    image = vtk.vtkWindowToImageFilter()
+    image.SetInput(window)
+    image.Update()
+    writer = vtk.vtkPNGWriter()
+    temporary = output + ".tmp.png"
+    writer.SetFileName(temporary)
+    writer.SetInputConnection(image.GetOutputPort())
+    writer.Write()
+    os.replace(temporary, output)
+    print("sphRender: wrote " + output)
+
+
+if __name__ == "__main__":
+    main()

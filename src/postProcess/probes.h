@@ -1,0 +1,96 @@
+#pragma once
+// The probes function object: pressure and velocity interpolated at points, and water heights at
+// gauge stations, written in OpenFOAM's probes format (postProcessing/<name>/<first time>/p, U,
+// height).
+//
+// Dictionary (system/probesDict, or an entry of controlDict's functions):
+//   fields:         [p, U]                 # default both
+//   probeLocations: [[0.3, 0, 0.1], ...]   # points (x, y, z); a 2D case has y = 0
+//   gauges:         [[0.5, 0], ...]        # stations (x, y) or (x, y, z), z ignored
+//   searchStep:     0.001                  # gauge vertical resolution, default dx/10
+// At least one probe point or gauge is required.
+//
+// Values are Shepard-normalised SPH sums over fluid particles only, with the kernel and
+// smoothing length of the run (system/sphSchemes); a probe with no fluid particle within the
+// kernel support reads nan. The gauge height is waterLevel() - bedLevel, nan on dry ground.
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/dictionary.h"
+#include "io/particleFile.h"
+#include "kernels/kernels.h"
+#include "postProcess/functionObject.h"
+
+namespace sph::postProcess {
+
+// The kernel a case's interpolation uses: system/sphSchemes of the case (kernel, hdx) if it
+// exists, else the cubic spline with hdx = 1.3.
+struct SphInterpolation {
+  KernelType kernel = KernelType::cubicSpline;
+  double hdx = 1.3;
+};
+SphInterpolation readInterpolation(const std::filesystem::path& caseDir);
+
+// z of the free surface above the point (x, y) (y ignored in 2D, where cases live in the x-z
+// plane): going up a vertical line from the bed (particles.bedLevel), the height where the
+// fluid indicator c = sum_j (m_j/rho_j) W_ij over fluid particles last falls below 0.5 (as
+// DualSPHysics' water-level gauges do); NaN if there is no water at that station.
+double waterLevel(const io::ParticleFileData& particles, double x, double y,
+                  const SphInterpolation& k);
+
+// As waterLevel() for several stations (x, y) at once (one neighbour grid for all), sampling the
+// vertical line every searchStep metres; the crossing is interpolated linearly between samples.
+std::vector<double> waterLevels(const io::ParticleFileData& particles,
+                                const std::vector<std::array<double, 2>>& stations,
+                                const SphInterpolation& k, double searchStep);
+
+// Shepard-normalised SPH interpolation at a point: A(x) = sum_j A_j V_j W_ij / sum_j V_j W_ij
+// over fluid particles j, V_j = m_j / rho_j, summed in particle order. NaN where no fluid particle
+// lies within the kernel support.
+struct ProbeValue {
+  double p = 0;  // pressure (Pa)
+  io::Vec3 U{};  // velocity (m/s)
+};
+std::vector<ProbeValue> interpolateFluid(const io::ParticleFileData& particles,
+                                         const std::vector<io::Vec3>& points,
+                                         const SphInterpolation& k);
+
+class Probes : public FunctionObject {
+ public:
+  Probes(const Dictionary& dict, const FunctionObjectContext& context);
+
+  void execute(const io::ParticleFileData& particles) override;
+
+  const std::vector<io::Vec3>& probeLocations() const { return probes_; }
+  const std::vector<std::array<double, 2>>& gauges() const { return gauges_; }
+
+ private:
+  // The points against the case domain and the gauge resolution against its height: both known
+  // only with the first particles.
+  void checkAgainstCase(const io::ParticleFileData& particles, double searchStep) const;
+  void openFiles(double firstTime);
+  void writeRow(std::ofstream& out, const std::filesystem::path& file,
+                const std::string& row) const;
+
+  bool writePressure_ = true;
+  bool writeVelocity_ = true;
+  std::vector<io::Vec3> probes_;
+  std::vector<std::string> probeWhere_;  // "<file>:<line>: probeLocations[i]" per probe
+  std::vector<std::array<double, 2>> gauges_;
+  std::vector<std::string> gaugeWhere_;  // "<file>:<line>: gauges[i]" per gauge
+  std::optional<double> searchStep_;
+  std::string searchStepWhere_;
+  std::string dictWhere_;  // "<file>:<line>" of the dictionary
+  SphInterpolation interpolation_;
+
+  bool started_ = false;
+  std::filesystem::path pressureFile_, velocityFile_, heightFile_;
+  std::ofstream pressureOut_, velocityOut_, heightOut_;
+};
+
+}  // namespace sph::postProcess

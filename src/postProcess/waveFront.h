@@ -1,0 +1,73 @@
+#pragma once
+// The waveFront function object: at every time, the leading edge of the water, the bore on a
+// wet bed and the water height at gauge stations, one row per time in
+// postProcessing/<name>/<first time>/waveFront.dat; at the end a PNG plot of the front and
+// bore against time with the analytical reference (Stoker's bore on a wet bed, Ritter's front
+// on a dry one), drawn by gnuplot.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "postProcess/frontTracking.h"
+#include "postProcess/functionObject.h"
+#include "postProcess/probes.h"
+
+namespace sph::postProcess {
+
+struct DamBreakReference {
+  enum class Type { none, stoker, ritter } type = Type::none;
+  double x0 = 0.0;           // gate position, on the axis of the front (m)
+  double h0 = 0.0;           // reservoir depth (m)
+  double h1 = 0.0;           // still layer depth downstream (m), Stoker only
+  double g = 9.81;           // gravity (m/s^2)
+  double releaseTime = 0.0;  // time of the (instantaneous) release (s)
+
+  // Position of the bore (Stoker) or front (Ritter) at time t, from the same origin as the
+  // front; x0 before the release.
+  double position(double t, double origin, double sign) const;
+  std::string describe() const;
+};
+
+struct WaveFrontSettings {
+  FrontSettings front;
+  bool bore = false;  // boreHeight given
+  struct Gauge {
+    std::string name;  // its index
+    double x = 0.0, y = 0.0;
+  };
+  std::vector<Gauge> gauges;
+  DamBreakReference reference;
+  bool plot = true;
+  bool plotFront = true, plotBore = false;  // the curves drawn
+};
+
+// Reads the settings of system/waveFrontDict or of a controlDict functions entry.
+WaveFrontSettings readWaveFrontSettings(const Dictionary& dict);
+
+class WaveFront : public FunctionObject {
+ public:
+  WaveFront(WaveFrontSettings settings, SphInterpolation interpolation, FunctionObjectContext context);
+
+  void execute(const io::ParticleFileData& particles) override;
+  void end() override;  // the plot
+
+  // The columns of one row: time, front, [bore], [one height per gauge], mainBody, fluid.
+  std::vector<double> measure(const io::ParticleFileData& particles) const;
+
+ private:
+  std::string header(const io::ParticleFileData& particles) const;
+  void writeReference(const std::filesystem::path& file) const;
+  void writePlotScript(const std::filesystem::path& file) const;
+
+  WaveFrontSettings settings_;
+  SphInterpolation interpolation_;
+  std::filesystem::path directory_;  // set at the first execute
+  std::ofstream data_;
+  double firstTime_ = 0.0, lastTime_ = 0.0;
+  long rows_ = 0;
+};
+
+}  // namespace sph::postProcess

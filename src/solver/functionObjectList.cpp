@@ -1,0 +1,64 @@
+#include "solver/functionObjectList.h"
+
+#include <cmath>
+
+#include "core/log.h"
+
+namespace sph {
+
+FunctionObjectList::FunctionObjectList(const Dictionary& controlDict,
+                                       const std::filesystem::path& caseDir, int timePrecision) {
+  const Dictionary functions = controlDict.optionalSubDict("functions");
+  for (const std::string& name : functions.keys()) {
+    const Dictionary dict = functions.subDict(name);
+    Entry e;
+    const std::string type = dict.word("type", postProcess::functionObjectTypes());
+    const std::string control =
+        dict.word("executeControl", "writeTime", {"writeTime", "timeStep", "runTime"});
+    e.control = control == "timeStep"  ? Control::timeStep
+                : control == "runTime" ? Control::runTime
+                                       : Control::writeTime;
+    e.interval = e.control == Control::runTime
+                     ? dict.scalar("executeInterval", Bounds::positive())
+                     : static_cast<double>(dict.integer("executeInterval", 1, 1, 1000000000));
+    e.object = postProcess::makeFunctionObject(type, dict, {caseDir, name, timePrecision});
+    entries_.push_back(std::move(e));
+  }
+}
+
+namespace {
+double nextMultiple(double t, double interval) {
+  return (std::floor(t / interval + 1e-9) + 1.0) * interval;
+}
+}  // namespace
+
+void FunctionObjectList::executeStart(const io::ParticleFileData& state) {
+  for (auto& e : entries_) {
+    e.nextTime = nextMultiple(state.time, e.interval);
+    e.object->execute(state);
+  }
+}
+
+void FunctionObjectList::execute(double time, long step, bool writeStep,
+                                 const std::function<const io::ParticleFileData&()>& state) {
+  for (auto& e : entries_) {
+    bool due = false;
+    switch (e.control) {
+      case Control::timeStep: due = step % static_cast<long>(e.interval) == 0; break;
+      case Control::runTime:
+        due = time >= e.nextTime * (1.0 - 1e-12);
+        if (due) e.nextTime = nextMultiple(time, e.interval);
+        break;
+      case Control::writeTime:
+        if (writeStep) due = ++e.writes % static_cast<long>(e.interval) == 0;
+        break;
+    }
+    if (due) e.object->execute(state());
+  }
+}
+
+void FunctionObjectList::end() {
+  for (auto& e : entries_) e.object->end();
+}
+
+}  // namespace sph

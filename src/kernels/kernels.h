@@ -12,6 +12,7 @@ namespace sph {
 template <int Dim>
 struct CubicSpline {
   static constexpr const char* name = "cubicSpline";
+  static constexpr int dimension = Dim;
   double h, invH, support, support2, norm, gradNorm;
 
   explicit CubicSpline(double smoothingLength)
@@ -50,6 +51,7 @@ struct CubicSpline {
 template <int Dim>
 struct WendlandC2 {
   static constexpr const char* name = "wendlandC2";
+  static constexpr int dimension = Dim;
   double h, invH, support, support2, norm, gradNorm;
 
   explicit WendlandC2(double smoothingLength)

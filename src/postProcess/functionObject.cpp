@@ -1,5 +1,7 @@
 #include "postProcess/functionObject.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/errors.h"
@@ -16,6 +18,11 @@ fs::path FunctionObject::outputDirectory(double startTime) const {
   fs::create_directories(dir, ec);
   if (ec) throw InputError(fmt::format("{}: cannot create the directory: {}", dir.string(), ec.message()));
   return dir;
+}
+
+std::string formatValue(double v) {
+  if (std::isnan(v)) return "nan";
+  return fmt::format("{:.10g}", v == 0.0 ? 0.0 : v);
 }
 
 const std::vector<std::string>& functionObjectTypes() {

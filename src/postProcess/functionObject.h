@@ -5,7 +5,8 @@
 // solver's state exactly as it is written to particles.vtp), so both write the same numbers.
 //
 // Output goes to postProcessing/<name>/<first time executed>/ (DESIGN.md section 6); a
-// function object creates that folder when it first executes.
+// function object creates that folder when it first executes. Surfaces are the exception, as
+// in OpenFOAM: one folder per time, postProcessing/<name>/<time>/.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -29,6 +30,9 @@ class FunctionObject {
   FunctionObject(const FunctionObject&) = delete;
   FunctionObject& operator=(const FunctionObject&) = delete;
 
+  // Checks the settings against the case (e.g. points inside the domain) before anything is
+  // written; called with the first state, for every function object before any executes.
+  virtual void check(const io::ParticleFileData& /*particles*/) const {}
   // Processes the particles of one time (particles.time); called in increasing time order.
   virtual void execute(const io::ParticleFileData& particles) = 0;
   // After the last time: summaries such as plots. Default: nothing.
@@ -44,6 +48,11 @@ class FunctionObject {
  private:
   FunctionObjectContext context_;
 };
+
+// How every postProcessing data file writes a number: 10 significant digits, "nan" for nothing
+// to measure, and -0 as 0 (the ascii particle format reads -0 back as 0), so that the solver's
+// function objects and the applications write the same bytes.
+std::string formatValue(double v);
 
 // The types known, for errors and -help.
 const std::vector<std::string>& functionObjectTypes();

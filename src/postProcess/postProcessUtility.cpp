@@ -27,22 +27,43 @@ int postProcessUtilityMain(int argc, char** argv, const std::string& type, const
         std::string name = type;
         const fs::path dictFile =
             args.found("dict") ? fs::path(args.value("dict")) : caseDir / "system" / (type + "Dict");
-        std::optional<Dictionary> dict;
-        if (args.found("dict") || fs::exists(dictFile)) {
-          dict = Dictionary::read(dictFile);
-        } else if (controlDict) {
+        std::optional<Dictionary> dict, entry;
+        if (controlDict) {
           const Dictionary functions = controlDict->optionalSubDict("functions");
-          for (const std::string& entry : functions.keys()) {
-            const Dictionary f = functions.subDict(entry);
-            if (f.found("type") && f.word("type", functionObjectTypes()) == type) {
-              dict = f;
-              name = entry;
-              log::info("Settings of the function object '{}' in {}", entry, controlFile.string());
+          for (const std::string& key : functions.keys()) {
+            const Dictionary f = functions.subDict(key);
+            bool ofThisType = false;
+            try {
+              ofThisType = f.found("type") && f.word("type", functionObjectTypes()) == type;
+            } catch (const InputError&) {
+              // Another entry with a bad type: sphFoam reports it; it is not ours.
+            }
+            if (ofThisType) {
+              entry = f;
+              name = key;
               break;
             }
           }
         }
-        if (!dict) dict = Dictionary::parse("{}", dictFile.string());
+        if (args.found("dict") || fs::exists(dictFile)) {
+          dict = Dictionary::read(dictFile);
+          if (entry && name == type) {
+            log::warning("{} replaces the settings of the function object '{}' of {} and writes "
+                         "into the same postProcessing/{}",
+                         dictFile.string(), name, controlFile.string(), name);
+          }
+          name = type;
+        } else if (entry) {
+          dict = entry;
+          log::info("Settings of the function object '{}' in {}", name, controlFile.string());
+          if (entry->found("executeControl") || entry->found("executeInterval")) {
+            log::warning("'{}': the application processes every selected time directory, whatever "
+                         "executeControl and executeInterval say",
+                         name);
+          }
+        } else {
+          dict = Dictionary::parse("{}", dictFile.string());
+        }
         const auto times = selectTimes(
             caseDir, args.found("time") ? std::optional<std::string>(args.value("time")) : std::nullopt,
             args.found("latestTime"));

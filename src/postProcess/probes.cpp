@@ -226,25 +226,11 @@ class FluidSampler {
 // Calls work(sampler) with the sampler of the particles' dimension and the case's kernel.
 template <class Work>
 void withSampler(const io::ParticleFileData& particles, const SphInterpolation& k, Work&& work) {
-  if (!(particles.dx > 0)) throw InputError("probes: the particles carry no spacing dx");
-  const double h = k.hdx * particles.dx;
-  if (particles.dimension == 2) {
-    if (k.kernel == KernelType::wendlandC2) {
-      work(FluidSampler<2, WendlandC2<2>>(particles, WendlandC2<2>(h)));
-    } else {
-      work(FluidSampler<2, CubicSpline<2>>(particles, CubicSpline<2>(h)));
-    }
-  } else {
-    if (k.kernel == KernelType::wendlandC2) {
-      work(FluidSampler<3, WendlandC2<3>>(particles, WendlandC2<3>(h)));
-    } else {
-      work(FluidSampler<3, CubicSpline<3>>(particles, CubicSpline<3>(h)));
-    }
-  }
-}
-
-std::string formatNumber(double v) {
-  return fmt::format("{:.10g}", v);
+  if (!(particles.dx > 0)) throw InputError("the particles carry no spacing dx");
+  withKernel(k.kernel, particles.dimension, k.hdx * particles.dx, [&](const auto& kernel) {
+    using Kernel = std::decay_t<decltype(kernel)>;
+    work(FluidSampler<Kernel::dimension, Kernel>(particles, kernel));
+  });
 }
 
 // Right-aligned columns of OpenFOAM's probe files.
@@ -257,16 +243,6 @@ std::string column(const std::string& text) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-
-SphInterpolation readInterpolation(const fs::path& caseDir) {
-  SphInterpolation k;
-  const fs::path schemes = caseDir / "system" / "sphSchemes";
-  if (!fs::exists(schemes)) return k;
-  const ModelSettings models = readModelSettings(Dictionary::read(schemes));
-  k.kernel = models.kernel;
-  k.hdx = models.hdx;
-  return k;
-}
 
 std::vector<double> waterLevels(const io::ParticleFileData& particles,
                                 const std::vector<std::array<double, 2>>& stations,
@@ -340,8 +316,8 @@ void Probes::checkAgainstCase(const io::ParticleFileData& particles, double sear
   const auto& lo = particles.domainMin;
   const auto& hi = particles.domainMax;
   const std::string domain = fmt::format(
-      "({} {} {}) - ({} {} {})", formatNumber(lo[0]), formatNumber(lo[1]), formatNumber(lo[2]),
-      formatNumber(hi[0]), formatNumber(hi[1]), formatNumber(hi[2]));
+      "({} {} {}) - ({} {} {})", formatValue(lo[0]), formatValue(lo[1]), formatValue(lo[2]),
+      formatValue(hi[0]), formatValue(hi[1]), formatValue(hi[2]));
   const auto plane = [&](double y) {
     return particles.dimension == 2 && y != 0 ? " (a 2D case lives in the x-z plane: y = 0)" : "";
   };
@@ -352,7 +328,7 @@ void Probes::checkAgainstCase(const io::ParticleFileData& particles, double sear
     if (!inside) {
       throw InputError(fmt::format(
           "{}: probe point ({} {} {}) is outside the domain of the case {}{}", probeWhere_[i],
-          formatNumber(x[0]), formatNumber(x[1]), formatNumber(x[2]), domain, plane(x[1])));
+          formatValue(x[0]), formatValue(x[1]), formatValue(x[2]), domain, plane(x[1])));
     }
   }
   for (std::size_t i = 0; i < gauges_.size(); ++i) {
@@ -360,7 +336,7 @@ void Probes::checkAgainstCase(const io::ParticleFileData& particles, double sear
     if (g[0] < lo[0] || g[0] > hi[0] || g[1] < lo[1] || g[1] > hi[1]) {
       throw InputError(
           fmt::format("{}: gauge station ({} {}) is outside the domain of the case {}{}",
-                      gaugeWhere_[i], formatNumber(g[0]), formatNumber(g[1]), domain, plane(g[1])));
+                      gaugeWhere_[i], formatValue(g[0]), formatValue(g[1]), domain, plane(g[1])));
     }
   }
   const double lineLength = particles.domainMax[2] - particles.bedLevel;
@@ -369,7 +345,7 @@ void Probes::checkAgainstCase(const io::ParticleFileData& particles, double sear
         "{}: searchStep: {} m would sample a gauge {:.3g} times from the bed to the top of the "
         "domain ({} m); at most {:.0e}",
         searchStep_ ? searchStepWhere_ : dictWhere_, searchStep, lineLength / searchStep,
-        formatNumber(lineLength), maxSamplesPerGauge));
+        formatValue(lineLength), maxSamplesPerGauge));
   }
 }
 
@@ -385,8 +361,8 @@ void Probes::openFiles(double firstTime) {
   std::string probeHeader;
   for (std::size_t i = 0; i < probes_.size(); ++i) {
     const auto& x = probes_[i];
-    probeHeader += fmt::format("# Probe {} ({} {} {})\n", i, formatNumber(x[0]), formatNumber(x[1]),
-                               formatNumber(x[2]));
+    probeHeader += fmt::format("# Probe {} ({} {} {})\n", i, formatValue(x[0]), formatValue(x[1]),
+                               formatValue(x[2]));
   }
   probeHeader += fmt::format("#{:>{}}", "Probe", columnWidth - 1);
   for (std::size_t i = 0; i < probes_.size(); ++i) probeHeader += column(std::to_string(i));
@@ -403,8 +379,8 @@ void Probes::openFiles(double firstTime) {
   if (!gauges_.empty()) {
     std::string header;
     for (std::size_t i = 0; i < gauges_.size(); ++i) {
-      header += fmt::format("# Gauge {} ({} {})\n", i, formatNumber(gauges_[i][0]),
-                            formatNumber(gauges_[i][1]));
+      header += fmt::format("# Gauge {} ({} {})\n", i, formatValue(gauges_[i][0]),
+                            formatValue(gauges_[i][1]));
     }
     header += fmt::format("#{:>{}}", "Gauge", columnWidth - 1);
     for (std::size_t i = 0; i < gauges_.size(); ++i) header += column(std::to_string(i));
@@ -434,28 +410,28 @@ void Probes::execute(const io::ParticleFileData& particles) {
     constexpr int dim = std::decay_t<decltype(sampler)>::dimension;
     for (const auto& x : probes_) values.push_back(sampler.interpolate(fromXyz<dim>(x)));
     for (const auto& g : gauges_) {
-      heights.push_back(sampler.waterLevel(g[0], g[1], step, particles.domainMax[2]) -
-                        particles.bedLevel);
+      heights.push_back(
+          waterDepth(sampler.waterLevel(g[0], g[1], step, particles.domainMax[2]), particles));
     }
   });
 
-  const std::string time = fmt::format("{:>{}}", formatNumber(particles.time), columnWidth);
+  const std::string time = fmt::format("{:>{}}", formatValue(particles.time), columnWidth);
   if (pressureOut_.is_open()) {
     std::string row = time;
-    for (const auto& v : values) row += column(formatNumber(v.p));
+    for (const auto& v : values) row += column(formatValue(v.p));
     writeRow(pressureOut_, pressureFile_, row);
   }
   if (velocityOut_.is_open()) {
     std::string row = time;
     for (const auto& v : values) {
-      row += column(fmt::format("({} {} {})", formatNumber(v.U[0]), formatNumber(v.U[1]),
-                                formatNumber(v.U[2])));
+      row += column(fmt::format("({} {} {})", formatValue(v.U[0]), formatValue(v.U[1]),
+                                formatValue(v.U[2])));
     }
     writeRow(velocityOut_, velocityFile_, row);
   }
   if (heightOut_.is_open()) {
     std::string row = time;
-    for (const double h : heights) row += column(formatNumber(h));
+    for (const double h : heights) row += column(formatValue(h));
     writeRow(heightOut_, heightFile_, row);
   }
 }

@@ -25,16 +25,9 @@
 #include "io/particleFile.h"
 #include "kernels/kernels.h"
 #include "postProcess/functionObject.h"
+#include "postProcess/sphInterpolation.h"
 
 namespace sph::postProcess {
-
-// The kernel a case's interpolation uses: system/sphSchemes of the case (kernel, hdx) if it
-// exists, else the cubic spline with hdx = 1.3.
-struct SphInterpolation {
-  KernelType kernel = KernelType::cubicSpline;
-  double hdx = 1.3;
-};
-SphInterpolation readInterpolation(const std::filesystem::path& caseDir);
 
 // z of the free surface above the point (x, y) (y ignored in 2D, where cases live in the x-z
 // plane): going up a vertical line from the bed (particles.bedLevel), the height where the
@@ -60,10 +53,21 @@ std::vector<ProbeValue> interpolateFluid(const io::ParticleFileData& particles,
                                          const std::vector<io::Vec3>& points,
                                          const SphInterpolation& k);
 
+// The water depth at a gauge whose surface is at z = level: measured from the effective bed,
+// half a spacing above bedLevel (preProcess puts the first fluid row dx above the wall line
+// bedLevel, and dynamic boundary particles hold the water off by about half the spacing), so a
+// flat layer of n particle rows reads n dx. NaN stays NaN.
+inline double waterDepth(double level, const io::ParticleFileData& particles) {
+  return level - particles.bedLevel - 0.5 * particles.dx;
+}
+
 class Probes : public FunctionObject {
  public:
   Probes(const Dictionary& dict, const FunctionObjectContext& context);
 
+  void check(const io::ParticleFileData& particles) const override {
+    checkAgainstCase(particles, searchStep_.value_or(particles.dx / 10));
+  }
   void execute(const io::ParticleFileData& particles) override;
 
   const std::vector<io::Vec3>& probeLocations() const { return probes_; }

@@ -35,6 +35,7 @@
 #include "io/timeDirectories.h"
 #include "models/modelSettings.h"
 #include "neighbours/cellList.h"
+#include "postProcess/sphInterpolation.h"
 
 namespace fs = std::filesystem;
 
@@ -43,17 +44,6 @@ namespace sph::postProcess {
 namespace {
 
 constexpr double defaultCellSizeInDx = 0.5;
-
-// Calls visit(kernel) with the kernel of the given type and dimension.
-template <class Visitor>
-decltype(auto) withKernel(KernelType type, int dimension, double h, Visitor&& visit) {
-  if (dimension == 2) {
-    if (type == KernelType::wendlandC2) return visit(WendlandC2<2>(h));
-    return visit(CubicSpline<2>(h));
-  }
-  if (type == KernelType::wendlandC2) return visit(WendlandC2<3>(h));
-  return visit(CubicSpline<3>(h));
-}
 
 bool summed(const io::ParticleFileData& particles, std::size_t i, bool includeBoundary) {
   return includeBoundary || particles.kind[i] == 0;
@@ -504,13 +494,9 @@ SurfaceExtract::SurfaceExtract(const Dictionary& dict, const FunctionObjectConte
                   settings_.cellSize ? "" : " (default 0.5 dx)");
 
   // The run's kernel and h, so that the indicator is the solver's own interpolation.
-  const fs::path schemes = context.caseDir / "system" / "sphSchemes";
-  std::error_code ec;
-  if (fs::exists(schemes, ec)) {
-    const ModelSettings models = readModelSettings(Dictionary::read(schemes));
-    settings_.kernel = models.kernel;
-    settings_.hdx = models.hdx;
-  }
+  const SphInterpolation interpolation = readInterpolation(context.caseDir);
+  settings_.kernel = interpolation.kernel;
+  settings_.hdx = interpolation.hdx;
 }
 
 void SurfaceExtract::execute(const io::ParticleFileData& particles) {

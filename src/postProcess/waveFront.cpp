@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -20,12 +21,6 @@ namespace fs = std::filesystem;
 namespace sph::postProcess {
 
 namespace {
-
-// A row value: fixed format, so the application and the solver's function object write the
-// same bytes for the same state.
-std::string number(double v) {
-  return std::isnan(v) ? std::string("nan") : fmt::format("{:.10g}", v);
-}
 
 DamBreakReference readReference(const Dictionary& dict) {
   DamBreakReference r;
@@ -73,6 +68,7 @@ WaveFrontSettings readWaveFrontSettings(const Dictionary& dict) {
   keys.insert(keys.end(), commonFunctionKeys.begin(), commonFunctionKeys.end());
   dict.allowOnly(keys);
   WaveFrontSettings s;
+  s.where = dict.where();
   const std::string direction = dict.word("direction", "+x", {"+x", "-x", "+y", "-y"});
   s.front.axis = direction[1] == 'x' ? 0 : 1;
   s.front.sign = direction[0] == '+' ? 1.0 : -1.0;
@@ -111,8 +107,12 @@ std::vector<double> WaveFront::measure(const io::ParticleFileData& particles) co
   const FrontResult r = trackFront(particles, fs);
   std::vector<double> row = {particles.time, r.front};
   if (settings_.bore) row.push_back(r.bore);
-  for (const auto& g : settings_.gauges) {
-    row.push_back(waterLevel(particles, g.x, g.y, interpolation_) - particles.bedLevel);
+  std::vector<std::array<double, 2>> stations;
+  for (const auto& g : settings_.gauges) stations.push_back({g.x, g.y});
+  if (!stations.empty()) {
+    for (const double level : waterLevels(particles, stations, interpolation_, particles.dx / 10)) {
+      row.push_back(waterDepth(level, particles));
+    }
   }
   row.push_back(static_cast<double>(r.mainBody));
   row.push_back(static_cast<double>(r.fluid));
@@ -123,10 +123,10 @@ std::string WaveFront::header(const io::ParticleFileData& particles) const {
   const auto& f = settings_.front;
   const char axis = f.axis == 0 ? 'x' : 'y';
   std::string h = fmt::format(
-      "# waveFront of {}\n"
+      "# waveFront of case {}\n"
       "# front: leading edge of the water along {}{} from {} = {} m (the main body and detached "
       "bodies of at least {} of the fluid particles; links {} m)\n",
-      context().caseDir.string(), f.sign > 0 ? '+' : '-', axis, axis, f.origin, f.minBodyFraction,
+      fs::absolute(context().caseDir).lexically_normal().filename().string(), f.sign > 0 ? '+' : '-', axis, axis, f.origin, f.minBodyFraction,
       f.linkLength > 0 ? f.linkLength : 1.5 * particles.dx);
   if (settings_.bore) {
     h += fmt::format(
@@ -147,8 +147,28 @@ std::string WaveFront::header(const io::ParticleFileData& particles) const {
   return h;
 }
 
+void WaveFront::check(const io::ParticleFileData& particles) const {
+  if (particles.dimension == 2 && settings_.front.axis == 1) {
+    throw InputError(fmt::format("{}: direction: a 2D case lives in the x-z plane; use +x or -x",
+                                 settings_.where));
+  }
+  for (std::size_t i = 0; i < settings_.gauges.size(); ++i) {
+    const auto& g = settings_.gauges[i];
+    const bool inside = g.x >= particles.domainMin[0] && g.x <= particles.domainMax[0] &&
+                        g.y >= particles.domainMin[1] && g.y <= particles.domainMax[1];
+    if (!inside) {
+      throw InputError(fmt::format("{}: gauges[{}]: station ({}, {}) is outside the domain of the case "
+                                   "x [{}, {}], y [{}, {}]{}",
+                                   settings_.where, i, g.x, g.y, particles.domainMin[0],
+                                   particles.domainMax[0], particles.domainMin[1], particles.domainMax[1],
+                                   particles.dimension == 2 && g.y != 0.0 ? " (2D: y = 0)" : ""));
+    }
+  }
+}
+
 void WaveFront::execute(const io::ParticleFileData& particles) {
   if (!data_.is_open()) {
+    check(particles);
     directory_ = outputDirectory(particles.time);
     const fs::path file = directory_ / "waveFront.dat";
     data_.open(file, std::ios::trunc);
@@ -159,7 +179,7 @@ void WaveFront::execute(const io::ParticleFileData& particles) {
   std::string line;
   for (const double v : measure(particles)) {
     if (!line.empty()) line += ' ';
-    line += number(v);
+    line += formatValue(v);
   }
   data_ << line << '\n';
   data_.flush();  // a run that stops keeps every row so far

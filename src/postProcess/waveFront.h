@@ -42,6 +42,7 @@ struct WaveFrontSettings {
   DamBreakReference reference;
   bool plot = true;
   bool plotFront = true, plotBore = false;  // the curves drawn
+  std::string where;                        // "<file>:<line>" of the settings, for errors
 };
 
 // Reads the settings of system/waveFrontDict or of a controlDict functions entry.
@@ -51,6 +52,7 @@ class WaveFront : public FunctionObject {
  public:
   WaveFront(WaveFrontSettings settings, SphInterpolation interpolation, FunctionObjectContext context);
 
+  void check(const io::ParticleFileData& particles) const override;
   void execute(const io::ParticleFileData& particles) override;
   void end() override;  // the plot
 

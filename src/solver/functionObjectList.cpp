@@ -32,9 +32,11 @@ double nextMultiple(double t, double interval) {
 }
 }  // namespace
 
-void FunctionObjectList::executeStart(const io::ParticleFileData& state) {
+void FunctionObjectList::executeStart(const io::ParticleFileData& state, long step) {
+  for (const auto& e : entries_) e.object->check(state);
   for (auto& e : entries_) {
     e.nextTime = nextMultiple(state.time, e.interval);
+    e.lastStep = step;
     e.object->execute(state);
   }
 }
@@ -42,6 +44,7 @@ void FunctionObjectList::executeStart(const io::ParticleFileData& state) {
 void FunctionObjectList::execute(double time, long step, bool writeStep,
                                  const std::function<const io::ParticleFileData&()>& state) {
   for (auto& e : entries_) {
+    if (e.lastStep == step) continue;
     bool due = false;
     switch (e.control) {
       case Control::timeStep: due = step % static_cast<long>(e.interval) == 0; break;
@@ -53,7 +56,9 @@ void FunctionObjectList::execute(double time, long step, bool writeStep,
         if (writeStep) due = ++e.writes % static_cast<long>(e.interval) == 0;
         break;
     }
-    if (due) e.object->execute(state());
+    if (!due) continue;
+    e.lastStep = step;
+    e.object->execute(state());
   }
 }
 

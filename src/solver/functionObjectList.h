@@ -28,10 +28,11 @@ class FunctionObjectList {
                      int timePrecision);
 
   bool empty() const { return entries_.empty(); }
-  // On the start state: every function object.
-  void executeStart(const io::ParticleFileData& state);
-  // After a step: the function objects due; state() makes the state only if one is.
-  // writeStep: the solver writes this step.
+  // Checks every function object against the start state (all before any writes a file),
+  // then runs each on it.
+  void executeStart(const io::ParticleFileData& state, long step);
+  // After a step: the function objects due and not yet run at this step; state() makes the
+  // state only if one is. writeStep: the solver writes this step.
   void execute(double time, long step, bool writeStep,
                const std::function<const io::ParticleFileData&()>& state);
   // At the end of the run (plots and summaries).
@@ -45,6 +46,7 @@ class FunctionObjectList {
     double interval = 1.0;
     double nextTime = 0.0;  // runTime: the next multiple of the interval
     long writes = 0;        // writeTime: writes seen
+    long lastStep = -1;     // the step it last ran at
   };
   std::vector<Entry> entries_;
 };

@@ -143,7 +143,7 @@ class TimeLoop {
     log::settings("Active models:", in_.models.describe(in_.start.dx));
     log::info("Threads: {}", omp_get_max_threads());
     log::info("Starting time loop at t = {} (step {})\n", sim_->time(), sim_->stepIndex());
-    in_.functions.executeStart(in_.start);
+    in_.functions.executeStart(in_.start, sim_->stepIndex());
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -259,13 +259,23 @@ class TimeLoop {
   void write() { fillAndWrite(sim_->particles(), {sim_->time(), sim_->stepIndex(), lastDeltaT_}); }
 
   // The function objects due after this step, on the state as it is (or would be) written.
+  // A function object that fails (a full disk, say) stops the run as bad input, with the
+  // current state written first.
   void runFunctionObjects(bool writeStep) {
     if (in_.functions.empty()) return;
-    in_.functions.execute(sim_->time(), sim_->stepIndex(), writeStep,
-                          [&]() -> const io::ParticleFileData& {
-                            if (!writeStep) fillState(sim_->particles(), sim_->time());
-                            return metadata_;  // write() has just filled it on a write step
-                          });
+    bool filled = writeStep;  // write() has just filled metadata_
+    try {
+      in_.functions.execute(sim_->time(), sim_->stepIndex(), writeStep,
+                            [&]() -> const io::ParticleFileData& {
+                              if (!filled) fillState(sim_->particles(), sim_->time());
+                              filled = true;
+                              return metadata_;
+                            });
+    } catch (const InputError&) {
+      if (!writeStep) writeIfNew(false);
+      finishWriting();
+      throw;
+    }
   }
 
   void fillState(const ParticleSet<Dim>& particles, double time) {
@@ -276,8 +286,11 @@ class TimeLoop {
   }
 
   // The current state, unless it is on disk already (just written, or the start state).
-  void writeIfNew() {
-    if (lastWrittenTime_ != sim_->time()) write();
+  // (A time written here is shown to the function objects too, as every written time is.)
+  void writeIfNew(bool runFunctions = true) {
+    if (lastWrittenTime_ == sim_->time()) return;
+    write();
+    if (runFunctions) runFunctionObjects(true);
   }
 
   void fillAndWrite(const ParticleSet<Dim>& particles, const TimeState& time) {

@@ -41,7 +41,8 @@ TEST(PostProcess, FunctionObjectsAndApplicationsWriteTheSameFiles) {
   EXPECT_TRUE(fs::exists(front.parent_path() / "waveFront.png")) << "no plot";
   EXPECT_TRUE(fs::exists(front.parent_path() / "reference.dat"));
 
-  // The applications on the written times, with the same settings (taken from controlDict).
+  // The applications on the written times, with the same settings (taken from controlDict;
+  // surfaceExtract's from system/surfaceExtractDict, which asks for what the defaults give).
   fs::remove_all(c.dir() / "postProcessing");
   const RunResult waveFront = c.run("waveFront");
   ASSERT_EQ(waveFront.exitCode, 0) << waveFront.errors;
@@ -60,7 +61,7 @@ TEST(PostProcess, FunctionObjectsAndApplicationsWriteTheSameFiles) {
   for (double v; first >> v;) t0.push_back(v);
   for (double v; last >> v;) t1.push_back(v);
   ASSERT_EQ(t0.size(), 8u);
-  EXPECT_NEAR(t0[3], 0.15, 0.005) << "reservoir depth at the gauge";
+  EXPECT_NEAR(t0[3], 0.15, 0.001) << "reservoir depth at the gauge (30 rows of 0.005 m)";
   EXPECT_GT(t1[2], t0[2]) << "the bore must have advanced by t = 0.1 s";
 
   // -time picks times; the output folder is named after the first time processed.
@@ -70,6 +71,21 @@ TEST(PostProcess, FunctionObjectsAndApplicationsWriteTheSameFiles) {
   const RunResult latest = c.run("probes", 2, "-latestTime");
   ASSERT_EQ(latest.exitCode, 0) << latest.errors;
   EXPECT_EQ(dataRows(c.dir() / "postProcessing" / "probes" / "0.1" / "p").size(), 1u);
+}
+
+TEST(PostProcess, EveryWrittenTimeIncludingAnEndTimeOffTheWriteInterval) {
+  Case c("wetDamBreak", "postProcess_endTime");
+  c.runUntil(0.05, 0.02);  // writes 0.02, 0.04 and, at the end, 0.05
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult solve = c.run("sphFoam");
+  ASSERT_EQ(solve.exitCode, 0) << solve.errors;
+  const fs::path front = c.dir() / "postProcessing" / "waveFront" / "0" / "waveFront.dat";
+  const std::string bySolver = readText(front);
+  const auto rows = dataRows(front);
+  ASSERT_EQ(rows.size(), 4u) << bySolver;
+  EXPECT_EQ(rows.back().substr(0, 5), "0.05 ");
+  ASSERT_EQ(c.run("waveFront").exitCode, 0);
+  EXPECT_EQ(readText(front), bySolver);
 }
 
 TEST(PostProcess, RunTimeExecuteControl) {

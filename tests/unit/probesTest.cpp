@@ -66,7 +66,7 @@ ParticleFileData hydrostaticBlock(int dimension, double length, double width, do
   ParticleFileData d;
   d.dimension = dimension;
   d.dx = dx;
-  d.bedLevel = 0;
+  d.bedLevel = -0.5 * dx;  // the wall line, as preProcess puts it half a row below the water
   d.domainMin = {-0.5, dimension == 2 ? 0.0 : -0.1, -0.1};
   d.domainMax = {length + 1.0, dimension == 2 ? 0.0 : width + 0.1, depth + 0.5};
   d.time = 0.25;

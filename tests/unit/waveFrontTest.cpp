@@ -43,6 +43,7 @@ ParticleFileData emptyCase() {
   p.domainMin = {-0.1, 0.0, -0.1};
   p.domainMax = {2.1, 0.0, 1.0};
   p.bodyNames = {"water"};
+  p.bedLevel = -0.5 * dx;  // the wall line half a row below the water, as preProcess makes it
   return p;
 }
 
@@ -173,8 +174,8 @@ plot: false
   EXPECT_EQ(rows[1][0], 0.05);
   EXPECT_NEAR(rows[1][1], 1.0, 0.5 * dx);   // front
   EXPECT_NEAR(rows[1][2], 0.3, 2.0 * dx);   // bore
-  EXPECT_NEAR(rows[1][3], 0.15, 0.5 * dx);  // gauge heights
-  EXPECT_NEAR(rows[1][4], 0.02, 0.5 * dx);
+  EXPECT_NEAR(rows[1][3], 0.15, 0.1 * dx);  // gauge depths: n rows read n dx
+  EXPECT_NEAR(rows[1][4], 0.02, 0.1 * dx);
   EXPECT_EQ(rows[1][6], static_cast<double>(p.size()));
   EXPECT_TRUE(fs::exists(c.dir / "postProcessing" / "waveFront" / "0" / "reference.dat"));
 }
@@ -196,6 +197,20 @@ TEST(WaveFront, BadSettingsNameTheKey) {
   fails("reference: {type: stoker, x0: 0.38, h0: 0.15, h1: 0.3}\n", "h1");
   fails("reference: {type: wave}\n", "type");
   fails("gauges: [[0.8]]\n", "gauges[0]: expected a list of 2 or 3 numbers");
+  // Checked against the case before anything is written.
+  const auto checkFails = [&](const std::string& text, const std::string& expected) {
+    auto object = makeFunctionObject("waveFront", sph::Dictionary::parse(text, "waveFrontDict"),
+                                     {c.dir, "waveFront", 6});
+    try {
+      object->check(emptyCase());
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const sph::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  checkFails("direction: +y\n", "direction: a 2D case lives in the x-z plane");
+  checkFails("gauges: [[3.5, 0]]\n", "gauges[0]: station (3.5, 0) is outside the domain");
+  EXPECT_FALSE(fs::exists(c.dir / "postProcessing"));
   try {
     makeFunctionObject("waveFrnt", sph::Dictionary::parse("{}", "controlDict"), {c.dir, "f", 6});
     ADD_FAILURE() << "no error for an unknown type";

@@ -31,7 +31,9 @@ fluid_display.Representation = "Points"
 fluid_display.PointSize = 3
 fluid_display.RenderPointsAsSpheres = 1
 ColorBy(fluid_display, ("POINTS", "|U|"))
-GetColorTransferFunction("|U|").ApplyPreset("Jet", True)
+speed_colours = GetColorTransferFunction("|U|")
+speed_colours.ApplyPreset("Jet", True)
+speed_colours.AutomaticRescaleRangeMode = "Grow and update every timestep"  # t = 0 is at rest
 fluid_display.SetScalarBarVisibility(view, True)
 
 walls = Threshold(registrationName="boundaries", Input=particles)
@@ -42,14 +44,14 @@ walls_display = Show(walls, view)
 walls_display.Representation = "Points"
 walls_display.PointSize = 3
 walls_display.RenderPointsAsSpheres = 1
-ColorBy(walls_display, None)
+walls_display.ColorArrayName = ["POINTS", ""]
 walls_display.AmbientColor = walls_display.DiffuseColor = [0.45, 0.45, 0.45]
 
 surface_file = os.path.join(case, "postProcessing", "surfaceExtract", "surface.pvd")
 if os.path.exists(surface_file):
     surface = PVDReader(registrationName="free surface", FileName=surface_file)
     surface_display = Show(surface, view)
-    ColorBy(surface_display, None)
+    surface_display.ColorArrayName = ["POINTS", ""]
     surface_display.AmbientColor = surface_display.DiffuseColor = [0.0, 0.0, 0.0]
     surface_display.LineWidth = 3
 
@@ -65,5 +67,7 @@ if bounds[3] - bounds[2] < 1e-12:
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.CameraParallelProjection = 1
 view.ResetCamera()
+if bounds[3] - bounds[2] < 1e-12:
+    view.CameraParallelScale = 0.3 * (bounds[1] - bounds[0])  # the water, not the empty domain
 GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
 Render()

@@ -5,12 +5,12 @@ Debian's VTK needs even off screen.
 
     python3 renderCase.py CASE_DIR TIME_DIR OUTPUT.png [WIDTH HEIGHT]
 """
-import math
 import os
 import sys
 
+import numpy
 import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 
 def fail(message):
@@ -39,12 +39,12 @@ def main():
         if point_data.GetArray(name) is None:
             fail(os.path.join(case_dir, time_name, "particles.vtp") + ": array '" + name + "' missing")
 
-    # |U| of fluid particles; boundary particles drawn apart in grey.
+    # |U| of every particle; the colour range is that of the fluid (boundaries are grey).
     velocity = vtk_to_numpy(point_data.GetArray("velocity"))
-    speed = vtk.vtkDoubleArray()
+    kind = vtk_to_numpy(point_data.GetArray("kind"))
+    magnitude = numpy.sqrt((velocity * velocity).sum(axis=1))
+    speed = numpy_to_vtk(numpy.ascontiguousarray(magnitude), deep=1)
     speed.SetName("speed")
-    for u in velocity:
-        speed.InsertNextValue(math.sqrt(float(u[0] ** 2 + u[1] ** 2 + u[2] ** 2)))
     particles.GetPointData().AddArray(speed)
 
     def subset(keep_fluid):
@@ -64,7 +64,8 @@ def main():
         return geometry.GetOutput()
 
     fluid, boundary = subset(True), subset(False)
-    max_speed = max(float(speed.GetRange()[1]), 1e-6) if fluid.GetNumberOfPoints() else 1.0
+    fluid_speed = magnitude[kind == 0]
+    max_speed = max(float(fluid_speed.max()), 1e-6) if fluid_speed.size else 1.0
 
     renderer = vtk.vtkRenderer()
     renderer.SetBackground(1.0, 1.0, 1.0)
@@ -167,8 +168,17 @@ def main():
     temporary = output + ".tmp.png"
     writer.SetFileName(temporary)
     writer.SetInputConnection(image.GetOutputPort())
+    directory = os.path.dirname(os.path.abspath(output))
+    if not os.path.isdir(directory) or not os.access(directory, os.W_OK):
+        fail(output + ": the directory does not exist or is not writable")
+    vtk.vtkObject.GlobalWarningDisplayOff()  # a failed write is reported below, in one line
     writer.Write()
-    os.replace(temporary, output)
+    if not os.path.exists(temporary):
+        fail(output + ": cannot write the picture there")
+    try:
+        os.replace(temporary, output)
+    except OSError as error:
+        fail(output + ": " + error.strerror)
     print("sphRender: wrote " + output)
 
 

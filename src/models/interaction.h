@@ -143,9 +143,11 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       acc -= (pj.mass * pressureTerm * F) * xij;
       if constexpr (Xsph == XsphMode::all) xs -= (pj.mass * invRhoMean * kernel.W(r)) * vij;
       if constexpr (Xsph == XsphMode::fluid) {
-        // Boundary neighbours are flagged in the list entry: no lookup of their kind.
-        const double w = NeighbourList<Dim>::isBoundary(*e) ? 0.0 : kernel.W(r);
-        xs -= (pj.mass * invRhoMean * w) * vij;
+        // Boundary neighbours are flagged in the list entry: no lookup of their kind. A weight
+        // of 0 or 1, not a select: the compiler turns a select around W into a branch, which
+        // mispredicts where boundary and fluid neighbours alternate.
+        const double fluidNeighbour = NeighbourList<Dim>::isBoundary(*e) ? 0.0 : 1.0;
+        xs -= (pj.mass * invRhoMean * (fluidNeighbour * kernel.W(r))) * vij;
       }
     }
     out.densityRate[i] = drho;

@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
         "position at t = 0.3 s at each resolution. Writes results.csv and results.md.",
         {{"quick", "", "a short run of every code path (seconds; what CI runs)"},
          {"modelCost", "", "only the rows of the model costs (wet bed, each model on and off)"},
-         {"only", "MODELS", "only the rows with this models label (e.g. 'xsph off')"},
+         {"only", "LABEL", "only the rows with this case or models label ('block3D dx=0.007', 'xsph off')"},
          {"output", "DIR", "where to write results.csv and results.md (default: sphBench)"},
          {"passes", "N", "passes over all cases; the fastest pass of each case counts (default 3)"},
          {"root", "DIR", "the sphFoam source tree with tutorials/ (default: this build's)"}});
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     auto cases = benchCases(quick, args.found("modelCost"), root);
     if (args.found("only")) {
       const std::string only = args.value("only");
-      std::erase_if(cases, [&](const BenchCase& c) { return c.variant != only; });
+      std::erase_if(cases, [&](const BenchCase& c) { return c.variant != only && c.name != only; });
       if (cases.empty()) throw sph::InputError(fmt::format("-only: no rows labelled '{}'", only));
     }
     std::vector<BenchResult> results;

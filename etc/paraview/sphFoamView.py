@@ -21,29 +21,27 @@ speed = Calculator(registrationName="|U|", Input=particles)
 speed.ResultArrayName = "|U|"
 speed.Function = "mag(velocity)"
 
-# Fluid (kind 0) coloured by |U|; boundaries (kind 1, 2) grey.
-fluid = Threshold(registrationName="fluid", Input=speed)
-fluid.Scalars = ["POINTS", "kind"]
-fluid.LowerThreshold = 0
-fluid.UpperThreshold = 0
-fluid_display = Show(fluid, view)
-fluid_display.Representation = "Points"
-fluid_display.PointSize = 3
-fluid_display.RenderPointsAsSpheres = 1
+def show_kinds(source, name, lowest, highest):
+    """The particles of kinds lowest..highest (0 fluid, 1 fixed, 2 moving) drawn as points."""
+    selection = Threshold(registrationName=name, Input=source)
+    selection.Scalars = ["POINTS", "kind"]
+    selection.LowerThreshold = lowest
+    selection.UpperThreshold = highest
+    display = Show(selection, view)
+    display.Representation = "Points"
+    display.PointSize = 3
+    display.RenderPointsAsSpheres = 1
+    return display
+
+
+# Fluid coloured by |U|; boundaries grey.
+fluid_display = show_kinds(speed, "fluid", 0, 0)
 ColorBy(fluid_display, ("POINTS", "|U|"))
 speed_colours = GetColorTransferFunction("|U|")
 speed_colours.ApplyPreset("Jet", True)
 speed_colours.AutomaticRescaleRangeMode = "Grow and update every timestep"  # t = 0 is at rest
 fluid_display.SetScalarBarVisibility(view, True)
-
-walls = Threshold(registrationName="boundaries", Input=particles)
-walls.Scalars = ["POINTS", "kind"]
-walls.LowerThreshold = 1
-walls.UpperThreshold = 2
-walls_display = Show(walls, view)
-walls_display.Representation = "Points"
-walls_display.PointSize = 3
-walls_display.RenderPointsAsSpheres = 1
+walls_display = show_kinds(particles, "boundaries", 1, 2)
 walls_display.ColorArrayName = ["POINTS", ""]
 walls_display.AmbientColor = walls_display.DiffuseColor = [0.45, 0.45, 0.45]
 

@@ -1,9 +1,13 @@
 #include "solver/sphFoamRun.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <future>
 #include <map>
@@ -79,6 +83,12 @@ io::TimeDirectory startDirectory(const fs::path& caseDir, const RunControl& cont
 }
 
 CaseInput readCase(const fs::path& caseDir) {
+  // A run that could not write its results is stopped before it computes them.
+  if (access(caseDir.c_str(), W_OK) != 0) {
+    throw InputError(fmt::format(
+        "{}: the case directory is not writable ({}); sphFoam writes its time directories there",
+        caseDir.string(), std::strerror(errno)));
+  }
   CaseInput in;
   in.caseDir = caseDir;
   const fs::path controlFile = caseDir / "system" / "controlDict";

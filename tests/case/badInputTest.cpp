@@ -1,5 +1,7 @@
 // Bad input: each kind gives one clear line on stderr (file, line, key, what is expected),
 // exit code 1, and leaves every file of the case as it was.
+#include <unistd.h>
+
 #include <map>
 
 #include "caseRunner.h"
@@ -192,6 +194,49 @@ TEST(BadInputOptions, CorruptParticleFile) {
   EXPECT_NE(r.errors.find("0/particles.vtp"), std::string::npos) << r.errors;
   EXPECT_NE(r.errors.find("corrupt or truncated"), std::string::npos) << r.errors;
   EXPECT_EQ(c.times().size(), 1u);
+}
+
+// The case directory cannot be written (a user without write permission, run through setpriv
+// since the tests run as root): sphFoam says so before it computes anything.
+TEST(BadInputOptions, UnwritableCaseDirectory) {
+  if (geteuid() != 0 || std::system("command -v setpriv > /dev/null") != 0) {
+    GTEST_SKIP() << "needs root and setpriv to run as another user";
+  }
+  Case c("wetDamBreak", "badInput_unwritable");
+  c.runUntil(0.02, 0.01);
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const std::string pvd = readText(c.dir() / "particles.pvd");
+  fs::permissions(c.dir(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                               fs::perms::others_read | fs::perms::others_exec);
+  const fs::path err = c.dir().parent_path() / "badInput_unwritable.err";
+  const int status = std::system(("setpriv --reuid=65534 --regid=65534 --clear-groups " +
+                                  applicationPath("sphFoam").string() + " -case " +
+                                  c.dir().string() + " > /dev/null 2> " + err.string())
+                                     .c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string errors = readText(err);
+  EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
+  EXPECT_NE(errors.find("the case directory is not writable"), std::string::npos) << errors;
+  EXPECT_EQ(c.times().size(), 1u);
+  EXPECT_EQ(readText(c.dir() / "particles.pvd"), pvd);
+}
+
+// The disk fills up while the solver writes (simulated: particles.pvd's staging file is
+// /dev/full): one line naming the file and the reason, exit code 1, the time directory written
+// before is complete and the old particles.pvd is still there.
+TEST(BadInputOptions, FullDisk) {
+  Case c("wetDamBreak", "badInput_fullDisk");
+  c.runUntil(0.02, 0.01);
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const std::string pvd = readText(c.dir() / "particles.pvd");
+  fs::create_symlink("/dev/full", c.dir() / "particles.pvd.tmp");
+  const RunResult r = c.run("sphFoam");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
+  EXPECT_NE(r.errors.find("particles.pvd"), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("No space left on device"), std::string::npos) << r.errors;
+  EXPECT_EQ(readText(c.dir() / "particles.pvd"), pvd);
+  for (const auto& t : c.times()) EXPECT_NO_THROW(c.particles(t.name)) << t.name;
 }
 
 }  // namespace

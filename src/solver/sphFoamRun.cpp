@@ -230,6 +230,7 @@ class TimeLoop {
   void step() {
     const RunControl& c = in_.control;
     const TimeStepLimits limits = sim_->evaluate();
+    lastStableDeltaT_ = limits.stable(c.cflNumber);
     double dt = c.adjustTimeStep ? std::min(limits.stable(c.cflNumber), c.maxDeltaT) : c.deltaT;
     if (!(dt > 0.0) || !std::isfinite(dt)) {
       dt = c.deltaT;  // no constraint yet (nothing moves): take the initial step
@@ -363,9 +364,37 @@ class TimeLoop {
         in_.caseDir, metadata_, {sim_->time(), sim_->stepIndex(), lastDeltaT_}, writeSettings_);
     fmt::print(stderr,
                "sphFoam: numerical breakdown at t = {} (step {}): {}; last good state in {}, "
-               "broken state in {}\n",
+               "broken state in {}; likely cause: {}\n",
                sim_->time(), sim_->stepIndex(), what,
-               io::timeName(good.value, in_.control.timePrecision), failed.filename().string());
+               io::timeName(good.value, in_.control.timePrecision), failed.filename().string(),
+               likelyCause());
+  }
+
+  // The settings that most often break a weakly-compressible run, checked in that order.
+  std::string likelyCause() const {
+    const RunControl& c = in_.control;
+    if (lastStableDeltaT_ > 0.0 && lastDeltaT_ > 1.5 * lastStableDeltaT_) {
+      return fmt::format(
+          "the time step {:.3g} s is {:.1f} times the stable step {:.3g} s (system/controlDict: "
+          "adjustTimeStep true, or a smaller deltaT)",
+          lastDeltaT_, lastDeltaT_ / lastStableDeltaT_, lastStableDeltaT_);
+    }
+    if (!in_.models.artificialViscosity) {
+      return "no artificial viscosity (system/sphSchemes viscosity.model: none): the scheme needs "
+             "some dissipation, artificial viscosity (alpha 0.01 to 0.1) or a density filter";
+    }
+    if (c.cflNumber > 0.3) {
+      return fmt::format("cflNumber {} is large (system/controlDict; 0.2 is safe)", c.cflNumber);
+    }
+    const double speed = sim_->maxFluidSpeed(), c0 = sim_->equationOfState().c0;
+    if (speed > 0.1 * c0) {
+      return fmt::format(
+          "the flow reaches {:.3g} m/s, more than a tenth of the speed of sound c0 = {:.3g} m/s "
+          "(constant/fluidProperties: a larger c0 or c0Coefficient)",
+          speed, c0);
+    }
+    return "the resolution is too coarse for this flow (system/preProcessDict dx), or the "
+           "geometry traps particles (check walls and the gate's motion)";
   }
 
   void reportProgress(std::chrono::steady_clock::time_point wallStart) {
@@ -428,6 +457,7 @@ class TimeLoop {
   WriteSettings writeSettings_;
   double nextWriteTime_ = 0.0;
   double lastDeltaT_ = 0.0;
+  double lastStableDeltaT_ = 0.0;  // what the CFL condition allowed at the last step
   double lastWrittenTime_ = 0.0;  // the start state is on disk already
   long lastStepsAtWrite_ = 0;
   std::vector<std::string> written_;             // by this run, oldest first (for purgeWrite)

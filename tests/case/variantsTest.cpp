@@ -94,6 +94,8 @@ TEST(Breakdown, StopsWithExitCodeTwoAndKeepsTheLastGoodState) {
   const RunResult r = c.run("sphFoam");
   EXPECT_EQ(r.exitCode, 2) << r.errors;
   EXPECT_NE(r.errors.find("numerical breakdown at t = "), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("of particle id"), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("likely cause: the time step 0.004 s is"), std::string::npos) << r.errors;
   EXPECT_EQ(readText(c.dir() / "0" / "particles.vtp"), start) << "the start state was rewritten";
 
   std::string failed;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/log.h"
+#include "solver/runControl.h"
 
 namespace sph {
 
@@ -26,16 +27,10 @@ FunctionObjectList::FunctionObjectList(const Dictionary& controlDict,
   }
 }
 
-namespace {
-double nextMultiple(double t, double interval) {
-  return (std::floor(t / interval + 1e-9) + 1.0) * interval;
-}
-}  // namespace
-
 void FunctionObjectList::executeStart(const io::ParticleFileData& state, long step) {
   for (const auto& e : entries_) e.object->check(state);
   for (auto& e : entries_) {
-    e.nextTime = nextMultiple(state.time, e.interval);
+    e.nextTime = nextMultipleAfter(state.time, e.interval);
     e.lastStep = step;
     e.object->execute(state);
   }
@@ -50,7 +45,7 @@ void FunctionObjectList::execute(double time, long step, bool writeStep,
       case Control::timeStep: due = step % static_cast<long>(e.interval) == 0; break;
       case Control::runTime:
         due = time >= e.nextTime * (1.0 - 1e-12);
-        if (due) e.nextTime = nextMultiple(time, e.interval);
+        if (due) e.nextTime = nextMultipleAfter(time, e.interval);
         break;
       case Control::writeTime:
         if (writeStep) due = ++e.writes % static_cast<long>(e.interval) == 0;

@@ -1,5 +1,6 @@
 #pragma once
 // system/controlDict: start and stop, time step control, writing (OpenFOAM's keys).
+#include <cmath>
 #include <string>
 
 #include "core/dictionary.h"
@@ -30,5 +31,11 @@ struct RunControl {
 };
 
 RunControl readRunControl(const Dictionary& dict);
+
+// The first multiple of interval after t (a time a little short of a multiple, by round-off,
+// counts as on it): the next write or execute time of run-time control.
+inline double nextMultipleAfter(double t, double interval) {
+  return (std::floor(t / interval + 1e-9) + 1.0) * interval;
+}
 
 }  // namespace sph

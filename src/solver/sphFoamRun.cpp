@@ -160,7 +160,7 @@ class TimeLoop {
     const auto wallStart = std::chrono::steady_clock::now();
     const long firstStep = sim_->stepIndex();
     const double particleCount = static_cast<double>(p.size());
-    nextWriteTime_ = nextWriteAfter(sim_->time());
+    nextWriteTime_ = nextMultipleAfter(sim_->time(), in_.control.writeInterval);
     lastStepsAtWrite_ = firstStep;
     int exitCode = exitCode::ok;
 
@@ -221,12 +221,6 @@ class TimeLoop {
   }
 
  private:
-  // The next write time after t for run-time write control (a multiple of writeInterval).
-  double nextWriteAfter(double t) const {
-    const double wi = in_.control.writeInterval;
-    return (std::floor(t / wi + 1e-9) + 1.0) * wi;
-  }
-
   void step() {
     const RunControl& c = in_.control;
     const TimeStepLimits limits = sim_->evaluate();
@@ -261,7 +255,7 @@ class TimeLoop {
       return sim_->stepIndex() % static_cast<long>(c.writeInterval) == 0;
     }
     if (sim_->time() >= nextWriteTime_ * (1.0 - 1e-12)) {
-      nextWriteTime_ = nextWriteAfter(sim_->time());
+      nextWriteTime_ = nextMultipleAfter(sim_->time(), in_.control.writeInterval);
       return true;
     }
     return false;
@@ -433,7 +427,7 @@ class TimeLoop {
       c.writeControl = updated.writeControl;
       c.purgeWrite = updated.purgeWrite;
       c.runTimeModifiable = updated.runTimeModifiable;
-      nextWriteTime_ = nextWriteAfter(sim_->time());
+      nextWriteTime_ = nextMultipleAfter(sim_->time(), in_.control.writeInterval);
       log::info("Re-read {}: endTime = {}, writeInterval = {}, stopAt = {}", file.string(),
                 c.endTime, c.writeInterval, stopAtName(c.stopAt));
     } catch (const InputError& e) {

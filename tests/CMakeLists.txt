@@ -44,6 +44,7 @@ sph_case_test(badInputTest badInputTest.cpp)
 sph_case_test(variantsTest variantsTest.cpp)
 sph_case_test(postProcessTest postProcessTest.cpp)
 sph_case_test(crashTest crashTest.cpp)
+sph_case_test(outflowTest outflowTest.cpp)
 
 # The benchmark's short mode: every benchmark code path runs (no timing is asserted).
 add_test(NAME sphBenchQuick COMMAND sphBench --quick --output ${CMAKE_BINARY_DIR}/testRuns/sphBenchQuick)

@@ -163,6 +163,7 @@ io::ParticleFileData generateParticles(const Geometry& g, const Tait& eos, doubl
   out.dx = g.dx;
   out.domainMin = {g.domainMin[0], g.domainMin[1], g.domainMin[2]};
   out.domainMax = {g.domainMax[0], g.domainMax[1], g.domainMax[2]};
+  out.outflow = g.outflow;
   out.referenceDepth = referenceDepth(g);
   out.time = 0.0;
   const double dx = g.dx;

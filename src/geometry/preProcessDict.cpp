@@ -34,15 +34,21 @@ void readBox(const Dictionary& d, int dimension, Point& min, Point& max) {
   }
 }
 
+// The side names of a box (xMin, xMax, ...; no y in 2D).
+std::vector<std::string> sideNames(int dimension) {
+  std::vector<std::string> names;
+  for (int a = 0; a < 3; ++a) {
+    if (dimension == 2 && a == 1) continue;
+    names.push_back(std::string(axisName(a)) + "Min");
+    names.push_back(std::string(axisName(a)) + "Max");
+  }
+  return names;
+}
+
 std::vector<Plate> boxFaces(const Dictionary& d, const std::string& name, int dimension) {
   Point min, max;
   readBox(d, dimension, min, max);
-  std::vector<std::string> faceNames;
-  for (int a = 0; a < 3; ++a) {
-    if (dimension == 2 && a == 1) continue;
-    faceNames.push_back(std::string(axisName(a)) + "Min");
-    faceNames.push_back(std::string(axisName(a)) + "Max");
-  }
+  const std::vector<std::string> faceNames = sideNames(dimension);
   // Faces listed in `open` get no particles (e.g. the top of an open tank).
   const std::vector<std::string> openFaces =
       d.found("open") ? d.wordList("open", faceNames) : std::vector<std::string>{};
@@ -117,8 +123,15 @@ Geometry readPreProcessDict(const Dictionary& dict) {
   g.dimension = static_cast<int>(dict.integer("dimension", 2, 3));
   g.dx = dict.scalar("dx", Bounds::positive());
   const Dictionary domain = dict.subDict("domain");
-  domain.allowOnly({"min", "max"});
+  domain.allowOnly({"min", "max", "outflow"});
   readBox(domain, g.dimension, g.domainMin, g.domainMax);
+  // Sides where water may leave the domain: fluid particles crossing them are removed.
+  if (domain.found("outflow")) {
+    for (const std::string& side : domain.wordList("outflow", sideNames(g.dimension))) {
+      const std::size_t axis = side[0] == 'x' ? 0 : side[0] == 'y' ? 1 : 2;
+      g.outflow[2 * axis + (side.ends_with("Max") ? 1 : 0)] = true;
+    }
+  }
   if (dict.found("bedLevel")) {
     g.bedLevel = dict.scalar("bedLevel", Bounds::any());
     g.bedLevelGiven = true;

@@ -4,6 +4,7 @@
 //   dimension: 2
 //   dx: 0.005
 //   domain: { min: [-0.05, 0, -0.05], max: [2.05, 0, 0.66] }
+//                                # optional outflow: [xMax]: water leaving there is removed
 //   fluidBlocks:
 //     reservoir: { min: [0, 0, 0], max: [0.38, 0, 0.15] }
 //   walls:                       # fixed boundary particles

@@ -1,6 +1,7 @@
 #pragma once
 // Geometry of system/preProcessDict, as read: fluid blocks and boundary plates. Coordinates
 // are always (x, y, z); a 2D case has y = 0 and ignores the y axis.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,7 @@ struct Geometry {
   int dimension = 2;
   double dx = 0.0;
   Point domainMin, domainMax;
+  std::array<bool, 6> outflow{};  // open sides xMin, xMax, yMin, yMax, zMin, zMax
   double bedLevel = 0.0;
   bool bedLevelGiven = false;
   std::vector<Body> bodies;  // walls, then moving walls, then fluid blocks; index = body id

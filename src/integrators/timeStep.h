@@ -34,4 +34,30 @@ TimeStepLimits timeStepLimits(const Rates<Dim>& rates, const std::vector<PairSta
   return limits;
 }
 
+// The particle that sets the step (smallest limit; ties by id, so the answer does not depend on
+// memory order), for diagnostics when the step collapses.
+struct StepLimiter {
+  std::size_t index = 0;
+  bool byForce = false;  // the force criterion, else the acoustic one
+  double limit = std::numeric_limits<double>::infinity();
+};
+
+template <int Dim>
+StepLimiter stepLimiter(const Rates<Dim>& rates, const std::vector<PairState<Dim>>& state,
+                        const Kind* kind, const std::int64_t* id, double h) {
+  StepLimiter worst;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    const double a = rates.acceleration[i].norm();
+    const double force = kind[i] == Kind::fluid && a > 0.0
+                             ? std::sqrt(h / a)
+                             : std::numeric_limits<double>::infinity();
+    const double acoustic = h / (state[i].soundSpeed + rates.maxMu[i]);
+    const double limit = std::min(force, acoustic);
+    if (limit < worst.limit || (limit == worst.limit && id[i] < id[worst.index])) {
+      worst = {i, force < acoustic, limit};
+    }
+  }
+  return worst;
+}
+
 }  // namespace sph

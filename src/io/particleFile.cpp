@@ -264,8 +264,19 @@ struct BadStructure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Reasons quote the file (attribute values, tokens), which may hold line breaks and any length:
+// an error stays one readable line.
 [[noreturn]] void bad(const std::string& reason) {
-  throw BadStructure(reason);
+  constexpr std::size_t maxLength = 200;
+  std::string line;
+  for (const char c : reason) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == '\x7f')
+      line += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else
+      line += c;
+  }
+  if (line.size() > maxLength) line = line.substr(0, maxLength - 3) + "...";
+  throw BadStructure(line);
 }
 
 bool isSpace(char c) {
@@ -1159,6 +1170,21 @@ class ParticleFileReader {
             file_, fmt::format("field data 'domainMin' ({}) exceeds 'domainMax' ({}) along {}",
                                data.domainMin[c], data.domainMax[c], "xyz"[c])));
 
+    // Optional (absent: closed box): flags, each 0 or 1.
+    const auto readFlags = [&](const char* name, auto& flags) {
+      vtkDataArray* array = fieldArray(name, static_cast<int>(flags.size()), false);
+      if (array == nullptr) return;
+      for (std::size_t c = 0; c < flags.size(); ++c) {
+        const double v = array->GetComponent(0, static_cast<int>(c));
+        if (v != 0 && v != 1)
+          throw InputError(readError(
+              file_, fmt::format("field data '{}' component {} is {}, expected 0 or 1", name, c, v)));
+        flags[c] = v == 1;
+      }
+    };
+    readFlags("periodic", data.periodic);
+    readFlags("outflow", data.outflow);
+
     data.referenceDepth = fieldScalar("referenceDepth");
     if (data.referenceDepth < 0)
       throw InputError(readError(
@@ -1247,6 +1273,13 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
   fieldData->AddArray(fieldDouble("dx", data.dx));
   fieldData->AddArray(fieldVector("domainMin", data.domainMin));
   fieldData->AddArray(fieldVector("domainMax", data.domainMax));
+  const auto flagArray = [](const char* name, const auto& flags) {
+    auto array = namedArray<vtkIntArray>(name, static_cast<int>(flags.size()), 1);
+    for (std::size_t c = 0; c < flags.size(); ++c) array->SetValue(static_cast<vtkIdType>(c), flags[c]);
+    return array;
+  };
+  fieldData->AddArray(flagArray("periodic", data.periodic));
+  fieldData->AddArray(flagArray("outflow", data.outflow));
   fieldData->AddArray(fieldDouble("referenceDepth", data.referenceDepth));
   fieldData->AddArray(fieldDouble("bedLevel", data.bedLevel));
   for (std::size_t i = 0; i < data.bodyNames.size(); ++i)

@@ -18,6 +18,9 @@ struct ParticleFileData {
   int dimension = 2;              // 2 or 3
   double dx = 0;                  // particle spacing (m)
   Vec3 domainMin{}, domainMax{};  // case domain (m)
+  std::array<bool, 3> periodic{};  // per axis x, y, z: leaving on one side re-enters the other
+  // Open sides xMin, xMax, yMin, yMax, zMin, zMax: fluid leaving there is removed and counted.
+  std::array<bool, 6> outflow{};
   double referenceDepth = 0;  // deepest water column at preProcess time (m), for c0 = coef sqrt(gH)
   double bedLevel = 0;        // z of the channel bed (m), for post-processing heights
   double time = 0;            // written as TimeValue (ParaView reads it)

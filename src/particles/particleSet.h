@@ -38,7 +38,8 @@ struct ParticleSet {
     id.resize(n);
   }
 
-  // Permutes every array so that new index k holds old index order[k].
+  // Permutes every array so that new index k holds old index order[k]; an order that leaves
+  // indices out selects (the particles left out are dropped).
   void reorder(const std::vector<std::uint32_t>& order) {
     permute(position, order);
     permute(velocity, order);
@@ -64,7 +65,7 @@ struct ParticleSet {
  private:
   template <typename T>
   static void permute(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
-    std::vector<T> out(values.size());
+    std::vector<T> out(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
     values.swap(out);
   }

@@ -11,10 +11,15 @@ namespace sph {
 namespace {
 
 std::string uniformTimeText(const TimeState& t, const std::string& name) {
-  return fmt::format(
+  std::string text = fmt::format(
       "# written by sphFoam: the exact state of the time loop at this time\n"
       "value: {:.17g}\nname: \"{}\"\nindex: {}\ndeltaT: {:.17g}\n",
       t.value, name, t.index, t.deltaT);
+  if (t.outflowParticles > 0) {
+    text += fmt::format("outflowParticles: {}\noutflowMass: {:.17g}\n", t.outflowParticles,
+                        t.outflowMass);
+  }
+  return text;
 }
 
 void writeStateFiles(const std::filesystem::path& dir, const io::ParticleFileData& data,
@@ -55,10 +60,13 @@ TimeState readTimeState(const std::filesystem::path& timeDir, double directoryVa
   const auto file = timeDir / "uniform" / "time";
   if (!std::filesystem::exists(file)) return t;
   const Dictionary dict = Dictionary::read(file);
-  dict.allowOnly({"value", "name", "index", "deltaT"});
+  dict.allowOnly({"value", "name", "index", "deltaT", "outflowParticles", "outflowMass"});
   t.value = dict.scalar("value", Bounds::nonNegative());
   t.index = dict.integer("index", 0, 0, std::numeric_limits<long>::max());
   t.deltaT = dict.scalar("deltaT", 0.0, Bounds::nonNegative());
+  t.outflowParticles =
+      dict.integer("outflowParticles", 0, 0, std::numeric_limits<long>::max());
+  t.outflowMass = dict.scalar("outflowMass", 0.0, Bounds::nonNegative());
   return t;
 }
 

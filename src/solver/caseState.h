@@ -13,6 +13,8 @@ struct TimeState {
   double value = 0.0;   // exact time
   long index = 0;       // step index (the Shepard filter counts with it)
   double deltaT = 0.0;  // last step taken (informative: the next one follows from the state)
+  long outflowParticles = 0;  // fluid removed at outflow sides since the case started
+  double outflowMass = 0.0;   // their mass (kg; per metre of width in 2D)
 };
 
 struct WriteSettings {

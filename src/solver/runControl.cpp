@@ -8,7 +8,7 @@ namespace sph {
 
 RunControl readRunControl(const Dictionary& dict) {
   dict.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT",
-                  "adjustTimeStep", "cflNumber", "maxDeltaT", "writeControl", "writeInterval",
+                  "adjustTimeStep", "cflNumber", "maxDeltaT", "minDeltaT", "writeControl", "writeInterval",
                   "purgeWrite", "writeFormat", "writePrecision", "writeCompression", "timeFormat",
                   "timePrecision", "runTimeModifiable", "functions"});
   RunControl c;
@@ -37,6 +37,7 @@ RunControl readRunControl(const Dictionary& dict) {
   c.deltaT = dict.scalar("deltaT", 1e-4, Bounds::positive());
   c.cflNumber = dict.scalar("cflNumber", 0.2, Bounds::leftOpen(0.0, 0.4));
   c.maxDeltaT = dict.scalar("maxDeltaT", 1.0, Bounds::positive());
+  if (dict.found("minDeltaT")) c.minDeltaT = dict.scalar("minDeltaT", Bounds::positive());
 
   const std::string writeControl =
       dict.word("writeControl", "adjustableRunTime", {"timeStep", "runTime", "adjustableRunTime"});

@@ -20,6 +20,9 @@ struct RunControl {
   bool adjustTimeStep = true;
   double cflNumber = 0.2;
   double maxDeltaT = 1.0;
+  // A stable step below this floor is a breakdown (s); 0: a hundredth of the step of water at
+  // rest, cflNumber h / c0.
+  double minDeltaT = 0.0;
   WriteControl writeControl = WriteControl::adjustableRunTime;
   double writeInterval = 0.0;  // seconds, or steps for timeStep
   int purgeWrite = 0;

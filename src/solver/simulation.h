@@ -47,6 +47,12 @@ SimulationSetup<Dim> makeSimulationSetup(const io::ParticleFileData& particles,
   setup.dx = particles.dx;
   setup.domain.min = fromXyz<Dim>(particles.domainMin);
   setup.domain.max = fromXyz<Dim>(particles.domainMax);
+  for (int a = 0; a < Dim; ++a) {
+    const int xyz = Dim == 2 && a == 1 ? 2 : a;  // 2D lives in the x-z plane
+    setup.domain.periodic[a] = particles.periodic[xyz];
+    setup.domain.outflow[2 * a] = particles.outflow[2 * xyz];
+    setup.domain.outflow[2 * a + 1] = particles.outflow[2 * xyz + 1];
+  }
   std::vector<bool> bodyMoves(particles.bodyNames.size(), false);
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const auto b = static_cast<std::size_t>(particles.body[i]);
@@ -61,6 +67,11 @@ SimulationSetup<Dim> makeSimulationSetup(const io::ParticleFileData& particles,
   }
   return setup;
 }
+
+struct OutflowCount {
+  long particles = 0;
+  double mass = 0.0;  // kg (per metre of width in 2D)
+};
 
 template <int Dim>
 class Simulation {
@@ -115,11 +126,14 @@ class Simulation {
         setup_.domain.periodic.end()) {
       for (auto& x : particles_.position) setup_.domain.wrap(x);
     }
+    if (setup_.domain.hasOutflow()) removeOutflow();
     time_ += dt;
     ++stepIndex_;
     if constexpr (compiled::shepard) {
       if (setup_.models.shepard && stepIndex_ % setup_.models.shepardInterval == 0) {
-        if (neighbours_.stale(particles_.position)) reorderAndRebuild();
+        // Rebuilt without reordering: previous_ must keep the memory order of particles_.
+        if (neighbours_.stale(particles_.position))
+          neighbours_.build(particles_.position, particles_.id, particles_.kind);
         shepard_(particles_, neighbours_, h_, filtered_);
         particles_.density.swap(filtered_);
       }
@@ -168,14 +182,14 @@ class Simulation {
     }
   }
 
-  double maxFluidSpeed() const {
-    double v2 = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-      if (particles_.kind[i] == Kind::fluid)
-        v2 = std::max(v2, particles_.velocity[i].squaredNorm());
-    }
-    return std::sqrt(v2);
+  // The particle that limits the time step at the last evaluate().
+  StepLimiter stepLimiter() const {
+    return sph::stepLimiter(ratesNow_, state_, particles_.kind.data(), particles_.id.data(), h_);
   }
+  double acceleration(std::size_t i) const { return ratesNow_.acceleration[i].norm(); }
+
+  double maxFluidSpeed() const { return maxSpeed(false); }
+  double maxBoundarySpeed() const { return maxSpeed(true); }
 
   std::pair<double, double> fluidDensityRange() const {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -217,6 +231,9 @@ class Simulation {
 
   double time() const { return time_; }
   long stepIndex() const { return stepIndex_; }
+  // Fluid that left through an outflow side since the start of the case (restored on restart).
+  const OutflowCount& outflow() const { return outflow_; }
+  void setOutflow(const OutflowCount& count) { outflow_ = count; }
   double smoothingLength() const { return h_; }
   const Tait& equationOfState() const { return eos_; }
   const SimulationSetup<Dim>& setup() const { return setup_; }
@@ -228,6 +245,42 @@ class Simulation {
     double time = 0.0;
     long stepIndex = 0;
   };
+
+  double maxSpeed(bool boundaries) const {
+    double v2 = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (isBoundary(particles_.kind[i]) == boundaries)
+        v2 = std::max(v2, particles_.velocity[i].squaredNorm());
+    }
+    return std::sqrt(v2);
+  }
+
+  // Fluid particles beyond an outflow side leave the run, here and in the saved previous state
+  // (same memory order), and are counted; the neighbour lists are rebuilt for what remains.
+  void removeOutflow() {
+    const std::size_t n = particles_.size();
+    std::vector<std::uint32_t> keep;
+    keep.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (particles_.kind[i] == Kind::fluid && setup_.domain.leftThroughOutflow(particles_.position[i])) {
+        ++outflow_.particles;
+        outflow_.mass += particles_.mass[i];
+      } else {
+        keep.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    if (keep.size() == n) return;
+    particles_.reorder(keep);
+    const auto select = [&](auto& values) {
+      std::remove_reference_t<decltype(values)> kept(keep.size());
+      for (std::size_t k = 0; k < keep.size(); ++k) kept[k] = values[keep[k]];
+      values.swap(kept);
+    };
+    select(previous_.position);
+    select(previous_.velocity);
+    select(previous_.density);
+    neighbours_.build(particles_.position, particles_.id, particles_.kind);
+  }
 
   // Memory in cell order (neighbours close in memory), then fresh lists. Results do not
   // depend on when this happens: sums run in neighbour-id order.
@@ -258,6 +311,7 @@ class Simulation {
   std::vector<PairState<Dim>> state_;
   std::vector<double> filtered_;
   SavedState previous_;
+  OutflowCount outflow_;
   double time_;
   long stepIndex_;
 };

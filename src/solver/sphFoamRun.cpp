@@ -136,6 +136,7 @@ class TimeLoop {
     metadata_ = in_.start;  // keeps the field data; particle arrays are refilled at each write
     lastWrittenTime_ = in_.startTime.value;
     sim_.emplace(std::move(setup), std::move(particles), in_.startTime.value, in_.startTime.index);
+    sim_->setOutflow({in_.startTime.outflowParticles, in_.startTime.outflowMass});
     // A start state that is already broken is bad input, not a breakdown of this run.
     if (const std::string broken = sim_->breakdown(); !broken.empty()) {
       throw InputError(fmt::format("{}: the start state is not sound: {}",
@@ -152,6 +153,11 @@ class TimeLoop {
               Dim);
     log::settings("Active models:", in_.models.describe(in_.start.dx));
     log::info("Threads: {}", omp_get_max_threads());
+    if (in_.control.adjustTimeStep) {
+      log::info("Time step: cflNumber {}, at most {} s; below {:.4g} s it counts as a breakdown{}",
+                in_.control.cflNumber, in_.control.maxDeltaT, deltaTFloor(),
+                in_.control.minDeltaT > 0.0 ? "" : " (minDeltaT default: cflNumber h / c0 / 100)");
+    }
     log::info("Starting time loop at t = {} (step {})\n", sim_->time(), sim_->stepIndex());
     in_.functions.executeStart(in_.start, sim_->stepIndex());
 
@@ -159,7 +165,6 @@ class TimeLoop {
     std::signal(SIGTERM, onSignal);
     const auto wallStart = std::chrono::steady_clock::now();
     const long firstStep = sim_->stepIndex();
-    const double particleCount = static_cast<double>(p.size());
     nextWriteTime_ = nextMultipleAfter(sim_->time(), in_.control.writeInterval);
     lastStepsAtWrite_ = firstStep;
     int exitCode = exitCode::ok;
@@ -186,8 +191,14 @@ class TimeLoop {
         writeIfNew();
         break;
       }
-      step();
-      if (const std::string broken = sim_->breakdown(); !broken.empty()) {
+      std::string broken = step();
+      if (!broken.empty() && sim_->stepIndex() == firstStep) {
+        throw InputError(fmt::format("{}: the start state is not sound: {}",
+                                     (in_.caseDir / in_.startName / "particles.vtp").string(),
+                                     broken));
+      }
+      if (broken.empty()) broken = sim_->breakdown();
+      if (!broken.empty()) {
         handleBreakdown(broken);
         exitCode = exitCode::breakdown;
         break;
@@ -209,8 +220,12 @@ class TimeLoop {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     const long steps = sim_->stepIndex() - firstStep;
-    const double particleSteps = particleCount * static_cast<double>(steps);
+    const double particleSteps = particleSteps_;
     log::info("\nEnd of run: t = {}, {} steps, {} particles", sim_->time(), steps, p.size());
+    if (const OutflowCount& out = sim_->outflow(); out.particles > 0) {
+      log::info("Outflow: {} fluid particles ({:.6g} kg{}) have left the domain since the start",
+                out.particles, out.mass, Dim == 2 ? " per metre" : "");
+    }
     log::info(
         "Wall time {:.3f} s, {:.4g} particle-steps per second ({} evaluations per step, "
         "{:.1f} ns per particle-step, {} threads)",
@@ -221,10 +236,13 @@ class TimeLoop {
   }
 
  private:
-  void step() {
+  // One time step; or, when the stable step has collapsed below the floor, no step and what
+  // collapsed.
+  std::string step() {
     const RunControl& c = in_.control;
     const TimeStepLimits limits = sim_->evaluate();
     lastStableDeltaT_ = limits.stable(c.cflNumber);
+    if (c.adjustTimeStep && lastStableDeltaT_ < deltaTFloor()) return collapsedStep();
     double dt = c.adjustTimeStep ? std::min(limits.stable(c.cflNumber), c.maxDeltaT) : c.deltaT;
     if (!(dt > 0.0) || !std::isfinite(dt)) {
       dt = c.deltaT;  // no constraint yet (nothing moves): take the initial step
@@ -244,9 +262,35 @@ class TimeLoop {
     } else if (c.adjustTimeStep && (toWrite || stepsLeft <= 2.0)) {
       dt = remaining / stepsLeft;
     }
+    particleSteps_ += static_cast<double>(sim_->particles().size());
     sim_->advance(dt);
     lastDeltaT_ = dt;
     if (lands) sim_->setTime(target);
+    return "";
+  }
+
+  // minDeltaT, or a hundredth of the stable step of water at rest (cflNumber h / c0): a healthy
+  // run never comes near it, a run whose particles collide or whose pressure blows up does.
+  double deltaTFloor() const {
+    const RunControl& c = in_.control;
+    if (c.minDeltaT > 0.0) return c.minDeltaT;
+    return 0.01 * c.cflNumber * sim_->smoothingLength() / sim_->equationOfState().c0;
+  }
+
+  std::string collapsedStep() const {
+    const StepLimiter worst = sim_->stepLimiter();
+    const auto& p = sim_->particles();
+    const auto x = toXyz<Dim>(p.position[worst.index]);
+    const std::string why =
+        worst.byForce
+            ? fmt::format("its acceleration {:.4g} m/s^2", sim_->acceleration(worst.index))
+            : fmt::format("sound speed plus approach speed term {:.4g} m/s",
+                          sim_->smoothingLength() / worst.limit);
+    return fmt::format(
+        "the stable time step {:.4g} s fell below the floor {:.4g} s (minDeltaT in "
+        "system/controlDict), set by {} particle id {} at ({:.4g}, {:.4g}, {:.4g}) m through {}",
+        lastStableDeltaT_, deltaTFloor(), p.kind[worst.index] == Kind::fluid ? "fluid" : "boundary",
+        p.id[worst.index], x[0], x[1], x[2], why);
   }
 
   bool isWriteStep() {
@@ -261,7 +305,12 @@ class TimeLoop {
     return false;
   }
 
-  void write() { fillAndWrite(sim_->particles(), {sim_->time(), sim_->stepIndex(), lastDeltaT_}); }
+  void write() { fillAndWrite(sim_->particles(), timeState(sim_->time(), sim_->stepIndex())); }
+
+  TimeState timeState(double value, long index) const {
+    const OutflowCount& out = sim_->outflow();
+    return {value, index, lastDeltaT_, out.particles, out.mass};
+  }
 
   // The function objects due after this step, on the state as it is (or would be) written.
   // A function object that fails (a full disk, say) stops the run as bad input, with the
@@ -350,12 +399,13 @@ class TimeLoop {
 
   void handleBreakdown(const std::string& what) {
     // The last good state becomes a normal time directory; the broken one goes to .failed.
-    const TimeState good{sim_->previousTime(), sim_->previousStepIndex(), lastDeltaT_};
+    // (Particles removed at an outflow in the last step are gone from both states.)
+    const TimeState good = timeState(sim_->previousTime(), sim_->previousStepIndex());
     if (lastWrittenTime_ != good.value) fillAndWrite(sim_->previousState(), good);
     finishWriting();
     fillState(sim_->particles(), sim_->time());
     const fs::path failed = writeFailedState(
-        in_.caseDir, metadata_, {sim_->time(), sim_->stepIndex(), lastDeltaT_}, writeSettings_);
+        in_.caseDir, metadata_, timeState(sim_->time(), sim_->stepIndex()), writeSettings_);
     fmt::print(stderr,
                "sphFoam: numerical breakdown at t = {} (step {}): {}; last good state in {}, "
                "broken state in {}; likely cause: {}\n",
@@ -367,7 +417,7 @@ class TimeLoop {
   // The settings that most often break a weakly-compressible run, checked in that order.
   std::string likelyCause() const {
     const RunControl& c = in_.control;
-    if (lastStableDeltaT_ > 0.0 && lastDeltaT_ > 1.5 * lastStableDeltaT_) {
+    if (!c.adjustTimeStep && lastStableDeltaT_ > 0.0 && lastDeltaT_ > 1.5 * lastStableDeltaT_) {
       return fmt::format(
           "the time step {:.3g} s is {:.1f} times the stable step {:.3g} s (system/controlDict: "
           "adjustTimeStep true, or a smaller deltaT)",
@@ -381,6 +431,12 @@ class TimeLoop {
       return fmt::format("cflNumber {} is large (system/controlDict; 0.2 is safe)", c.cflNumber);
     }
     const double speed = sim_->maxFluidSpeed(), c0 = sim_->equationOfState().c0;
+    if (const double wall = sim_->maxBoundarySpeed(); wall > 0.1 * c0) {
+      return fmt::format(
+          "a prescribed motion moves a boundary at {:.3g} m/s, more than a tenth of the speed of "
+          "sound c0 = {:.3g} m/s (constant/motionProperties)",
+          wall, c0);
+    }
     if (speed > 0.1 * c0) {
       return fmt::format(
           "the flow reaches {:.3g} m/s, more than a tenth of the speed of sound c0 = {:.3g} m/s "
@@ -451,6 +507,7 @@ class TimeLoop {
   WriteSettings writeSettings_;
   double nextWriteTime_ = 0.0;
   double lastDeltaT_ = 0.0;
+  double particleSteps_ = 0.0;  // of this run (the count changes with outflow)
   double lastStableDeltaT_ = 0.0;  // what the CFL condition allowed at the last step
   double lastWrittenTime_ = 0.0;  // the start state is on disk already
   long lastStepsAtWrite_ = 0;

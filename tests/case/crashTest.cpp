@@ -92,7 +92,9 @@ TEST(CrashSafety, TwentyKillsLoseNothingAndTheRestartIsExact) {
             << killed.times().size() << " time directories\n";
   EXPECT_GE(kills, 5) << "the kills came too late to test anything";
   // The rest of the run, from the latest time that survived.
-  if (!finished) ASSERT_EQ(killed.run("sphFoam").exitCode, 0);
+  if (!finished) {
+    ASSERT_EQ(killed.run("sphFoam").exitCode, 0);
+  }
   EXPECT_EQ(readText(killed.dir() / "0.15" / "particles.vtp"),
             readText(full.dir() / "0.15" / "particles.vtp"))
       << "the run that was killed 20 times ends elsewhere than the uninterrupted one";

@@ -90,6 +90,31 @@ const std::vector<BadInput> cases = {
      "system/controlDict",
      {{"writeInterval: 0.01", "writeInterval: .nan"}},
      {"writeInterval: expected a number > 0", "not a finite number"}},
+    {"zeroEndTime",
+     "sphFoam",
+     "system/controlDict",
+     {{"endTime: 1.5", "endTime: 0"}},
+     {"endTime: expected a number > 0, got '0'"}},
+    {"zeroWriteInterval",
+     "sphFoam",
+     "system/controlDict",
+     {{"writeInterval: 0.01", "writeInterval: 0"}},
+     {"writeInterval: expected a number > 0, got '0'"}},
+    {"negativeWriteInterval",
+     "sphFoam",
+     "system/controlDict",
+     {{"writeInterval: 0.01", "writeInterval: -0.01"}},
+     {"writeInterval: expected a number > 0, got '-0.01'"}},
+    {"infiniteEndTime",
+     "sphFoam",
+     "system/controlDict",
+     {{"endTime: 1.5", "endTime: .inf"}},
+     {"endTime: expected a number > 0", "not a finite number"}},
+    {"negativeMinDeltaT",
+     "sphFoam",
+     "system/controlDict",
+     {{"cflNumber: 0.2", "cflNumber: 0.2\nminDeltaT: -1e-6"}},
+     {"minDeltaT: expected a number > 0, got '-1e-6'"}},
     {"cflTooLarge",
      "sphFoam",
      "system/controlDict",
@@ -121,6 +146,26 @@ const std::vector<BadInput> cases = {
      "constant/fluidProperties",
      {{"rho0: 1000", "rho0: 0"}},
      {"constant/fluidProperties:2: rho0: expected a number > 0, got '0'"}},
+    {"negativeRho0",
+     "sphFoam",
+     "constant/fluidProperties",
+     {{"rho0: 1000", "rho0: -1000"}},
+     {"rho0: expected a number > 0, got '-1000'"}},
+    {"nonFiniteRho0",
+     "sphFoam",
+     "constant/fluidProperties",
+     {{"rho0: 1000", "rho0: .nan"}},
+     {"rho0: expected a number > 0", "not a finite number"}},
+    {"zeroSpeedOfSound",
+     "sphFoam",
+     "constant/fluidProperties",
+     {{"c0Coefficient: 13", "c0: 0"}},
+     {"c0: expected a number > 0, got '0'"}},
+    {"infiniteSpeedOfSound",
+     "sphFoam",
+     "constant/fluidProperties",
+     {{"c0Coefficient: 13", "c0: .inf"}},
+     {"c0: expected a number > 0", "not a finite number"}},
     {"negativeSpeedOfSound",
      "sphFoam",
      "constant/fluidProperties",
@@ -141,6 +186,16 @@ const std::vector<BadInput> cases = {
      "system/preProcessDict",
      {{"dx: 0.005", "dx: -0.005"}},
      {"system/preProcessDict:4: dx: expected a number > 0, got '-0.005'"}},
+    {"zeroDx",
+     "preProcess",
+     "system/preProcessDict",
+     {{"dx: 0.005", "dx: 0"}},
+     {"system/preProcessDict:4: dx: expected a number > 0, got '0'"}},
+    {"nonFiniteDx",
+     "preProcess",
+     "system/preProcessDict",
+     {{"dx: 0.005", "dx: .nan"}},
+     {"system/preProcessDict:4: dx: expected a number > 0", "not a finite number"}},
     {"blockOutsideDomain",
      "preProcess",
      "system/preProcessDict",
@@ -151,6 +206,11 @@ const std::vector<BadInput> cases = {
      "system/preProcessDict",
      {{"max: [0.38, 0, 0.15]", "max: [0.6, 0, 0.15]"}},
      {"fluidBlocks.reservoir", "crosses wall 'gate' at x = 0.38"}},
+    {"blockThroughTankWall",
+     "preProcess",
+     "system/preProcessDict",
+     {{"min: [0.38, 0, 0]\n    max: [2.0, 0, 0.018]", "min: [0.38, 0, 0]\n    max: [2.03, 0, 0.018]"}},
+     {"fluidBlocks.channel", "crosses wall 'tank (face xMax)' at x = 2"}},
     // Blocks thinner than one row hold no particle: the case has no fluid.
     {"noFluid",
      "preProcess",
@@ -195,6 +255,46 @@ TEST(BadInputOptions, CorruptParticleFile) {
   EXPECT_NE(r.errors.find("corrupt or truncated"), std::string::npos) << r.errors;
   EXPECT_EQ(c.times().size(), 1u);
 }
+
+// A particles.vtp that parses but lacks an array, or holds a NaN, is refused by every
+// application that reads it, naming the file and what is wrong; nothing is written.
+class DamagedParticleFile : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DamagedParticleFile, EveryApplicationRefusesIt) {
+  const std::string app = GetParam();
+  Case c("wetDamBreak", "badInput_damagedParticles_" + app);
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const fs::path file = c.dir() / "0" / "particles.vtp";
+  const std::string good = readText(file);
+
+  std::string renamed = good;  // same length: the appended offsets stay valid
+  const auto at = renamed.find("Name=\"density\"");
+  ASSERT_NE(at, std::string::npos);
+  renamed.replace(at, std::string("Name=\"density\"").size(), "Name=\"densitx\"");
+  writeText(file, renamed);
+  auto before = snapshot(c.dir());
+  RunResult r = c.run(app);
+  EXPECT_EQ(r.exitCode, 1) << r.errors;
+  EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
+  EXPECT_NE(r.errors.find("0/particles.vtp"), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("point array 'density' missing"), std::string::npos) << r.errors;
+  EXPECT_EQ(snapshot(c.dir()), before);
+
+  writeText(file, good);
+  io::ParticleFileData data = c.particles("0");
+  data.pressure[25] = std::numeric_limits<double>::quiet_NaN();
+  io::writeParticles(file, data);
+  before = snapshot(c.dir());
+  r = c.run(app);
+  EXPECT_EQ(r.exitCode, 1) << r.errors;
+  EXPECT_NE(r.errors.find(fmt::format("NaN in 'pressure' of particle id {}", data.id[25])),
+            std::string::npos)
+      << r.errors;
+  EXPECT_EQ(snapshot(c.dir()), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(Applications, DamagedParticleFile,
+                         ::testing::Values("sphFoam", "waveFront", "surfaceExtract", "probes"));
 
 // The case directory cannot be written (a user without write permission, run through setpriv
 // since the tests run as root): sphFoam says so before it computes anything.

@@ -12,6 +12,16 @@ endif()
 # Bitwise-reproducible arithmetic: no fused multiply-add contraction (DESIGN.md section 6).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
+# libFuzzer targets (tests/fuzz, built by bin/sphFoamFuzz): all our code gets the coverage
+# instrumentation that guides the fuzzer; only the targets link libFuzzer itself.
+option(SPHFOAM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(SPHFOAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPHFOAM_FUZZ needs clang for libFuzzer (bin/sphFoamFuzz sets it up)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -29,4 +39,7 @@ add_subdirectory(applications)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(SPHFOAM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

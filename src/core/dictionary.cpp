@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "core/errors.h"
 
@@ -33,6 +34,51 @@ int lineOf(const YAML::Node& node, int fallback) {
   return mark.is_null() ? fallback : mark.line + 1;
 }
 
+bool isControl(char c) {
+  return static_cast<unsigned char>(c) < 0x20 || c == '\x7f';
+}
+
+// Text from the file on one line: line breaks, tabs and other control characters written as
+// escapes.
+std::string oneLine(std::string_view text) {
+  std::string result;
+  for (const char c : text) {
+    if (c == '\n')
+      result += "\\n";
+    else if (c == '\r')
+      result += "\\r";
+    else if (c == '\t')
+      result += "\\t";
+    else if (isControl(c))
+      result += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else
+      result += c;
+  }
+  return result;
+}
+
+// yaml-cpp takes a byte order mark, or a 0 among the first two bytes, for UTF-16 or UTF-32.
+bool isUtf8(const std::string& text) {
+  return !text.starts_with("\xfe\xff") && !text.starts_with("\xff\xfe") &&
+         !(text.size() >= 2 && (text[0] == '\0' || text[1] == '\0'));
+}
+
+// YAML allows no control characters but tab and line breaks. yaml-cpp reads them anyway, and
+// at a 0 byte reports "unknown escape character" with the next character (a line break, say):
+// a binary file given as a dictionary is better named as such. Only UTF-8 text is checked.
+void checkText(const std::string& text, const std::string& fileName) {
+  if (!isUtf8(text)) return;
+  const auto bad = std::find_if(text.begin(), text.end(), [](char c) {
+    return isControl(c) && c != '\t' && c != '\n' && c != '\r';
+  });
+  if (bad == text.end()) return;
+  const auto lineStart = std::find(std::make_reverse_iterator(bad), text.rend(), '\n').base();
+  throw InputError(fmt::format(
+      "{}:{}:{}: control character 0x{:02x}: a dictionary is text (is this a binary file?)",
+      fileName, std::count(text.begin(), bad, '\n') + 1, bad - lineStart + 1,
+      static_cast<unsigned char>(*bad)));
+}
+
 // A value as it appears in an error message: quoted, on one line, cut if long.
 std::string shown(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "an empty value";
@@ -46,19 +92,9 @@ std::string shown(const YAML::Node& node) {
     out << node;
     text = out.c_str();
   }
-  std::string oneLine;
-  for (const char c : text) {
-    if (c == '\n')
-      oneLine += "\\n";
-    else if (c == '\r')
-      oneLine += "\\r";
-    else if (c == '\t')
-      oneLine += "\\t";
-    else
-      oneLine += c;
-  }
-  if (oneLine.size() > maxShownLength) oneLine = oneLine.substr(0, maxShownLength - 3) + "...";
-  return fmt::format("'{}'", oneLine);
+  text = oneLine(text);
+  if (text.size() > maxShownLength) text = text.substr(0, maxShownLength - 3) + "...";
+  return fmt::format("'{}'", text);
 }
 
 // from_chars does not take the leading '+' that YAML allows.
@@ -166,16 +202,67 @@ std::string formatList(const std::vector<double>& values) {
   return fmt::format("[{}]", fmt::join(values, ", "));
 }
 
+// A parser run that only notes where each document starts. yaml-cpp 0.7 (Debian 12) loops
+// forever in LoadAll on a token that cannot start a value, such as a ',' outside brackets: each
+// round makes an empty document at that token without consuming it, until memory runs out
+// (yaml-cpp issue 1040, fixed in 0.8). A document starting where the one before did is that
+// loop, caught before LoadAll enters it.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    stuck_ = count_++ > 0 && mark.pos == last_.pos;
+    last_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+  bool stuck() const { return stuck_; }
+  const YAML::Mark& last() const { return last_; }
+
+ private:
+  int count_ = 0;
+  bool stuck_ = false;
+  YAML::Mark last_;
+};
+
+// Throws a YAML::ParserException where LoadAll would never return.
+void checkParserProgress(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (parser.HandleNextDocument(starts)) {
+    if (!starts.stuck()) continue;
+    const YAML::Mark& at = starts.last();
+    const auto pos = static_cast<std::size_t>(at.pos);
+    const bool quoted =
+        isUtf8(text) && pos < text.size() && std::isprint(static_cast<unsigned char>(text[pos]));
+    throw YAML::ParserException(
+        at, quoted ? fmt::format("unexpected '{}'", text[pos]) : std::string("unexpected token"));
+  }
+}
+
 // Every map key must be a word and appear once; checked for the whole file up front because
-// yaml-cpp silently keeps duplicates (and lookups would then see only the first).
+// yaml-cpp silently keeps duplicates (and lookups would then see only the first). nodes is what
+// is left of the budget of values (see parse).
 void checkKeys(const YAML::Node& node, const std::string& fileName, const std::string& scope,
-               int depth) {
+               int depth, std::size_t& nodes) {
   const int line = lineOf(node, 1);
   const auto failHere = [&](int at, const std::string& message) {
     throw InputError(scope.empty() ? fmt::format("{}:{}: {}", fileName, at, message)
                                    : fmt::format("{}:{}: {}: {}", fileName, at, scope, message));
   };
   if (depth > maxDepth) failHere(line, fmt::format("nested deeper than {} levels", maxDepth));
+  if (nodes-- == 0)
+    failHere(line, "too many values once aliases are expanded (aliases of aliases?)");
 
   if (node.IsMap()) {
     std::map<std::string, int> seen;
@@ -190,12 +277,12 @@ void checkKeys(const YAML::Node& node, const std::string& fileName, const std::s
         failHere(keyLine,
                  fmt::format("duplicate key '{}' (first given at line {})", key, it->second));
       }
-      checkKeys(entry.second, fileName, scope.empty() ? key : scope + "." + key, depth + 1);
+      checkKeys(entry.second, fileName, scope.empty() ? key : scope + "." + key, depth + 1, nodes);
     }
   } else if (node.IsSequence()) {
     std::size_t index = 0;
     for (const auto& element : node) {
-      checkKeys(element, fileName, fmt::format("{}[{}]", scope, index++), depth + 1);
+      checkKeys(element, fileName, fmt::format("{}[{}]", scope, index++), depth + 1, nodes);
     }
   }
 }
@@ -275,13 +362,19 @@ Dictionary Dictionary::read(const std::filesystem::path& file) {
 }
 
 Dictionary Dictionary::parse(const std::string& text, const std::string& fileName) {
+  checkText(text, fileName);
   std::vector<YAML::Node> documents;
   try {
+    checkParserProgress(text);
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    if (e.mark.is_null()) throw InputError(fmt::format("{}: malformed YAML: {}", fileName, e.msg));
+    // yaml-cpp quotes an offending character as it is, a line break too ("unknown escape
+    // character: \n").
+    const std::string message = oneLine(e.msg);
+    if (e.mark.is_null())
+      throw InputError(fmt::format("{}: malformed YAML: {}", fileName, message));
     throw InputError(fmt::format("{}:{}:{}: malformed YAML: {}", fileName, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
+                                 e.mark.column + 1, message));
   }
   if (documents.size() > 1) {
     throw InputError(
@@ -295,7 +388,11 @@ Dictionary Dictionary::parse(const std::string& text, const std::string& fileNam
         fmt::format("{}:{}: expected a dictionary ('key: value' lines) at the top level, got {}",
                     fileName, lineOf(root, 1), shown(root)));
   }
-  checkKeys(root, fileName, "", 0);
+  // Aliases of aliases make a short file a tree with exponentially many values ("billion
+  // laughs"), which every walk over it would take forever on. A file without aliases has fewer
+  // values than bytes; allowing ten times that leaves room for any real use of aliases.
+  std::size_t nodes = 10000 + 10 * text.size();
+  checkKeys(root, fileName, "", 0, nodes);
 
   auto shared = std::make_shared<Shared>();
   shared->fileName = fileName;

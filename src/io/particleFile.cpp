@@ -243,6 +243,28 @@ bool endsWithClosingTag(const std::filesystem::path& file) {
   return text.ends_with("</VTKFile>");
 }
 
+// VTK's ascii writer adds the range of each vector's length as an InformationKey, and its reader
+// cannot read that back once it overflowed to inf (a vector longer than about 1e154): the file
+// would be unreadable, in ParaView too. Nothing needs the key, and binary files go without it.
+std::string withoutInformationKeys(const std::string& text) {
+  constexpr std::string_view open = "<InformationKey", close = "</InformationKey>";
+  std::string result;
+  result.reserve(text.size());
+  std::size_t from = 0;
+  for (std::size_t at; (at = text.find(open, from)) != std::string::npos;) {
+    const std::size_t end = text.find(close, at);
+    if (end == std::string::npos) break;
+    // The key's own line goes too: back over its indentation to the line break.
+    std::size_t begin = at;
+    while (begin > from && (text[begin - 1] == ' ' || text[begin - 1] == '\t')) --begin;
+    if (begin > from && text[begin - 1] == '\n') --begin;
+    result.append(text, from, begin - from);
+    from = end + close.size();
+  }
+  result.append(text, from);
+  return result;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reading
 
@@ -1318,7 +1340,7 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
     throw InputError(writeError(
         file, messages.reason(code != vtkErrorCode::NoError ? errorCodeText(code) : "")));
   if (!options.binary) {
-    writeFileAtomically(file, writer->GetOutputString());
+    writeFileAtomically(file, withoutInformationKeys(writer->GetOutputString()));
     return;
   }
   if (!endsWithClosingTag(file)) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "core/dictionary.h"
 #include "core/errors.h"
 
@@ -191,6 +193,71 @@ TEST(DictionaryParseTest, RecursiveAliasIsRejectedNotFollowedForever) {
   const std::string m = errorOf([] { controlDict("a: &x [*x]\n"); });
   EXPECT_EQ(m.rfind("system/controlDict:", 0), 0u) << m;
   EXPECT_CONTAINS(m, "nested deeper than");
+}
+
+TEST(DictionaryParseTest, AliasesOfAliasesAreRefusedNotWalkedForever) {
+  // 500 bytes of aliases of aliases expand to 10^9 values ("billion laughs"): parse used to
+  // walk them all, for many minutes (dictionaryFuzz times out on it).
+  std::string text = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i <= 8; ++i) {
+    text += fmt::format("a{}: &a{} [", i, i);
+    for (int j = 0; j < 10; ++j) text += fmt::format("{}*a{}", j ? ", " : "", i - 1);
+    text += "]\n";
+  }
+  const std::string m = errorOf([&] { controlDict(text); });
+  EXPECT_EQ(m.rfind("system/controlDict:", 0), 0u) << m;
+  EXPECT_CONTAINS(m, "too many values once aliases are expanded");
+  // An alias used a few times, as a real dictionary would, is fine.
+  const Dictionary d = controlDict("p: &p [0.1, 0, 0.2]\nq: *p\nr: [*p, *p, *p]\n");
+  EXPECT_EQ(d.scalarLists("r", {3}).size(), 3u);
+}
+
+TEST(DictionaryParseTest, StrayCommaIsAnErrorNotAnEndlessLoop) {
+  // dictionaryFuzz timeouts: yaml-cpp 0.7 loops forever, eating memory, on a document that
+  // starts with ',' (yaml-cpp issue 1040).
+  EXPECT_EQ(errorOf([] { controlDict(","); }),
+            "system/controlDict:1:1: malformed YAML: unexpected ','");
+  EXPECT_EQ(errorOf([] { controlDict("endTime: 1\n---\n&a ,\n"); }),
+            "system/controlDict:3:4: malformed YAML: unexpected ','");
+  EXPECT_EQ(errorOf([] { controlDict(",``"); }),
+            "system/controlDict:1:1: malformed YAML: unexpected ','");
+  EXPECT_EQ(errorOf([] { controlDict("!!str ,\n"); }),
+            "system/controlDict:1:7: malformed YAML: unexpected ','");
+  EXPECT_EQ(errorOf([] { controlDict("# d\xc3\xa9j\xc3\xa0 vu\n,\n"); }),
+            "system/controlDict:2:1: malformed YAML: unexpected ','");
+  // Documents that do move on are still counted.
+  const std::string m = errorOf([] { controlDict("a: 1\n---\n---\nb: 2\n"); });
+  EXPECT_EQ(m.rfind("system/controlDict:", 0), 0u) << m;
+  EXPECT_CONTAINS(m, "expected a single YAML document, found 3");
+}
+
+TEST(DictionaryParseTest, ControlCharactersAreRefusedBeforeYaml) {
+  // Found by tests/fuzz/dictionaryFuzz: at a 0 byte yaml-cpp reported "unknown escape
+  // character" followed by the line break after the 0, so the message took two lines.
+  static const char withNul[] = "endTime: 1\ndx: 0.0\0\nb: 1\n";
+  EXPECT_EQ(errorOf([] { controlDict(std::string(withNul, sizeof withNul - 1)); }),
+            "system/controlDict:2:8: control character 0x00: a dictionary is text (is this a "
+            "binary file?)");
+  EXPECT_EQ(errorOf([] { controlDict("a: 'x\x1b[31m'\n"); }),
+            "system/controlDict:1:6: control character 0x1b: a dictionary is text (is this a "
+            "binary file?)");
+  // Tabs and CR LF line ends are text.
+  EXPECT_EQ(controlDict("a: 1\r\nb: 'x\ty'\r\n").keys().size(), 2u);
+}
+
+// UTF-16 with a byte order mark: what "text" means in Notepad.
+std::string utf16le(const std::string& ascii) {
+  std::string bytes = "\xff\xfe";
+  for (const char c : ascii) bytes += {c, '\0'};
+  return bytes;
+}
+
+TEST(DictionaryParseTest, Utf16IsReadAndItsErrorsStayOneLine) {
+  EXPECT_EQ(controlDict(utf16le("endTime: 2\n")).scalar("endTime"), 2.0);
+  // yaml-cpp quotes the character after a bad escape as it is; the message escapes it.
+  const std::string m = errorOf([] { controlDict(utf16le("a: \"x\\\x01\"\n")); });
+  EXPECT_EQ(m.rfind("system/controlDict:1:", 0), 0u) << m;
+  EXPECT_CONTAINS(m, "malformed YAML: unknown escape character: \\x01");
 }
 
 TEST(DictionaryParseTest, KeysInFileOrderAndFound) {

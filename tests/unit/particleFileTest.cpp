@@ -221,6 +221,17 @@ TEST_F(ParticleFileTest, AsciiRoundTripIsExact) {
   expectSameBits(data, readParticles(dir_ / "p.vtp"));
 }
 
+TEST_F(ParticleFileTest, AsciiRoundTripKeepsVectorsWhoseLengthOverflows) {
+  // Found by particleFileFuzz: VTK wrote the length range of such a vector as "inf" in an
+  // InformationKey that its reader then refused, so the written file could not be read.
+  ParticleFileData data = sampleParticles(3);
+  data.velocity[1] = {0.0, 0.0, 2.8e161};
+  data.domainMax = {std::numeric_limits<double>::max(), 0.0, 1e200};
+  writeParticles(dir_ / "p.vtp", data, {.binary = false});
+  EXPECT_EQ(readBytes(dir_ / "p.vtp").find("InformationKey"), std::string::npos);
+  expectSameBits(data, readParticles(dir_ / "p.vtp"));
+}
+
 TEST_F(ParticleFileTest, EmptyParticleSetRoundTrips) {
   ParticleFileData data = sampleParticles(0);
   data.bodyNames.clear();
@@ -373,6 +384,23 @@ TEST_F(ParticleFileTest, DamagedHeaderIsRefusedBeforeVtkSeesIt) {
   const std::string ascii = written(sampleParticles(50), {.binary = false});
   EXPECT_INPUT_ERROR(readAsFile(replaceOnce(ascii, "119 97 108 108 115 0", "119 97 00 108 115 0")),
                      "corrupt or truncated VTK file", "bodyNames");
+}
+
+TEST_F(ParticleFileTest, ErrorsQuotingTheFileStayOneLine) {
+  // Found by tests/fuzz/particleFileFuzz: an attribute value with a line break went into the
+  // message as it was. Control characters are escaped, and a long quote is cut.
+  const std::string bytes = written(sampleParticles(3));
+  EXPECT_INPUT_ERROR(
+      readAsFile(replaceOnce(bytes, R"(Name="velocity" NumberOfComponents="3" format="appended")",
+                             "Name=\"velocity\" NumberOfComponents=\"3\" format=\"appen\nded\"")),
+      "corrupt or truncated VTK file", "point array 'velocity' has unknown format 'appen\\x0aded'");
+  const std::string message = inputErrorOf([&] {
+    readAsFile(replaceOnce(
+        bytes, R"(Name="velocity" NumberOfComponents="3" format="appended")",
+        R"(Name="velocity" NumberOfComponents="3" format=")" + std::string(5000, 'x') + "\""));
+  });
+  EXPECT_NE(message.find("has unknown format 'xxx"), std::string::npos) << message;
+  EXPECT_LT(message.size(), 400u) << message;
 }
 
 TEST_F(ParticleFileTest, RandomDamageNeverCrashes) {

@@ -25,16 +25,24 @@ sph_unit_test(timeSelectionTest unit/timeSelectionTest.cpp LIBS sphPostProcess)
 sph_unit_test(waveFrontTest unit/waveFrontTest.cpp LIBS sphPostProcess)
 sph_unit_test(surfaceExtractTest unit/surfaceExtractTest.cpp LIBS sphPostProcess)
 sph_unit_test(probesTest unit/probesTest.cpp LIBS sphPostProcess)
+sph_unit_test(energyTest unit/energyTest.cpp LIBS sphSolver)
 
-# End-to-end case tests: run the applications on copies of the tutorials (label "case").
+# End-to-end case tests: run the applications on copies of the tutorials (label "case", or
+# the LABEL given: "stability" for the long hard cases and "validation" for the resolution
+# studies against experiments, minutes each, that bin/sphFoamTest leaves out unless asked,
+# `bin/sphFoamTest -L stability`, `-L validation`).
 function(sph_case_test name source)
+  cmake_parse_arguments(ARG "" "LABEL" "" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL case)
+  endif()
   add_executable(${name} case/${source})
   target_link_libraries(${name} PRIVATE sphPostProcess sphIo yaml-cpp fmt::fmt GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/case)
   target_compile_definitions(${name} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} preProcess sphFoam waveFront surfaceExtract probes)
-  gtest_discover_tests(${name} PROPERTIES LABELS case TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 sph_case_test(wetDamBreakTest wetDamBreakTest.cpp)
@@ -45,6 +53,9 @@ sph_case_test(variantsTest variantsTest.cpp)
 sph_case_test(postProcessTest postProcessTest.cpp)
 sph_case_test(crashTest crashTest.cpp)
 sph_case_test(outflowTest outflowTest.cpp)
+sph_case_test(stabilityTest stabilityTest.cpp LABEL stability)
+sph_case_test(dryDamBreakTest dryDamBreakTest.cpp)
+sph_case_test(dryDamBreakValidationTest dryDamBreakValidationTest.cpp LABEL validation)
 
 # The benchmark's short mode: every benchmark code path runs (no timing is asserted).
 add_test(NAME sphBenchQuick COMMAND sphBench --quick --output ${CMAKE_BINARY_DIR}/testRuns/sphBenchQuick)

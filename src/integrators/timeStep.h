@@ -1,6 +1,7 @@
 #pragma once
 // Stable time step of Monaghan & Kos (1999), as SPHysics uses it:
-//   dt = cfl min( min_i sqrt(h / |a_i|),  min_i h / (c_i + max_j |mu_ij|) ).
+//   dt = cfl min( min_i sqrt(h / |a_i|),  min_i h / (c_i + max_j |mu_ij|) ),
+// and with laminar viscosity at most 0.125 h^2 / nu (Morris et al. 1997).
 // min is exact in floating point, so the result does not depend on the thread count.
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,8 @@ namespace sph {
 struct TimeStepLimits {
   double force = std::numeric_limits<double>::infinity();     // min sqrt(h/|a|) over fluid
   double acoustic = std::numeric_limits<double>::infinity();  // min h/(c + max mu)
-  double stable(double cfl) const { return cfl * std::min(force, acoustic); }
+  double viscous = std::numeric_limits<double>::infinity();   // 0.125 h^2/nu (laminar, Morris 1997)
+  double stable(double cfl) const { return std::min(cfl * std::min(force, acoustic), viscous); }
 };
 
 template <int Dim>

@@ -11,10 +11,11 @@ double FluidProperties::gravityMagnitude() const {
 }
 
 FluidProperties readFluidProperties(const Dictionary& dict, double referenceDepth, int dimension) {
-  dict.allowOnly({"rho0", "gamma", "c0", "c0Coefficient", "g"});
+  dict.allowOnly({"rho0", "gamma", "c0", "c0Coefficient", "g", "nu"});
   FluidProperties p;
   p.rho0 = dict.scalar("rho0", Bounds::positive());
   p.gamma = dict.scalar("gamma", 7.0, Bounds::leftOpen(1.0, 20.0));
+  p.nu = dict.scalar("nu", 1.0e-6, Bounds::nonNegative());
   const auto g = dict.scalarList("g", std::vector<double>{0.0, 0.0, -9.81}, {3});
   if (dimension == 2 && g[1] != 0.0) {
     dict.fail("g",

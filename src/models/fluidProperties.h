@@ -1,5 +1,6 @@
 #pragma once
-// constant/fluidProperties: reference density, Tait exponent, speed of sound, gravity.
+// constant/fluidProperties: reference density, Tait exponent, speed of sound, gravity,
+// kinematic viscosity.
 #include <array>
 #include <string>
 
@@ -12,6 +13,7 @@ struct FluidProperties {
   double rho0 = 1000.0;
   double gamma = 7.0;
   double c0 = 0.0;  // effective speed of sound (m/s)
+  double nu = 1.0e-6;  // kinematic viscosity (m^2/s), for the laminar viscosity model
   std::array<double, 3> g{0.0, 0.0, -9.81};
   std::string c0Origin;  // how c0 was obtained, for the log
 

@@ -11,14 +11,23 @@
 namespace sph {
 
 enum class XsphMode { off, fluid, all };  // all: boundary neighbours too, as SPHysics does
+enum class ViscosityModel { none, artificial, laminar };
+enum class TimeScheme { predictorCorrector, symplectic };
+// Molteni & Colagrossi (2009); Fourtakas et al. (2019) with the hydrostatic part taken out.
+enum class DensityDiffusion { none, molteniColagrossi, fourtakas };
 
 struct ModelSettings {
   KernelType kernel = KernelType::cubicSpline;
   double hdx = 1.3;  // h = hdx dx
+  TimeScheme timeScheme = TimeScheme::predictorCorrector;
 
-  bool artificialViscosity = true;
-  double alpha = 0.08;
+  ViscosityModel viscosity = ViscosityModel::artificial;
+  double alpha = 0.08;  // artificial
   double beta = 0.0;
+  // laminar: the kinematic viscosity nu comes from constant/fluidProperties
+
+  DensityDiffusion densityDiffusion = DensityDiffusion::none;
+  double diffusionDelta = 0.1;
 
   XsphMode xsph = XsphMode::fluid;
   double xsphEpsilon = 0.5;
@@ -29,8 +38,10 @@ struct ModelSettings {
   double densityMin = 0.7;  // breakdown limits, relative to rho0
   double densityMax = 1.3;
 
+  bool artificialViscosity() const { return viscosity == ViscosityModel::artificial; }
+
   // One line per model for the log: "kernel cubicSpline (h = 1.301 dx)", ...
-  std::vector<std::string> describe(double dx) const;
+  std::vector<std::string> describe(double dx, double nu) const;
 };
 
 ModelSettings readModelSettings(const Dictionary& dict);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -26,7 +27,7 @@ DamBreakReference readReference(const Dictionary& dict) {
   DamBreakReference r;
   if (!dict.found("reference")) return r;
   const Dictionary ref = dict.subDict("reference");
-  ref.allowOnly({"type", "x0", "h0", "h1", "g", "releaseTime"});
+  ref.allowOnly({"type", "x0", "h0", "h1", "g", "releaseTime", "errorScale"});
   const std::string type = ref.word("type", {"stoker", "ritter", "none"});
   if (type == "none") return r;
   r.type = type == "stoker" ? DamBreakReference::Type::stoker : DamBreakReference::Type::ritter;
@@ -38,7 +39,54 @@ DamBreakReference readReference(const Dictionary& dict) {
   }
   r.g = ref.scalar("g", 9.81, Bounds::positive());
   r.releaseTime = ref.scalar("releaseTime", 0.0, Bounds::any());
+  r.errorScale = ref.scalar("errorScale", r.h0, Bounds::positive());
   return r;
+}
+
+// A name that is also a file name: letters, digits, '_', '-', '+', '.' (not first).
+bool isFileName(const std::string& name) {
+  if (name.empty() || name[0] == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' ||
+           c == '.';
+  });
+}
+
+// experiments.<name>: the data of constant/experiments/<name>.dat, nondimensional T and Z, and
+// the scales that make them a time and a distance from the origin.
+std::vector<Experiment> readExperiments(const Dictionary& dict, const FrontSettings& front,
+                                        const fs::path& caseDir) {
+  std::vector<Experiment> experiments;
+  if (!dict.found("experiments")) return experiments;
+  const Dictionary all = dict.subDict("experiments");
+  for (const std::string& name : all.keys()) {
+    if (!isFileName(name)) {
+      all.fail(name,
+               "an experiment's name is the name of its file constant/experiments/<name>.dat: "
+               "letters, digits, '_', '-', '+' and '.' (not first)");
+    }
+    const Dictionary e = all.subDict(name);
+    e.allowOnly({"lengthScale", "timeScale", "g", "x0", "releaseTime", "errorScale"});
+    Experiment x;
+    x.name = name;
+    x.file = caseDir / "constant" / "experiments" / (name + ".dat");
+    x.lengthScale = e.scalar("lengthScale", Bounds::positive());
+    const double g = e.scalar("g", 9.81, Bounds::positive());
+    // Martin & Moyce's and Koshizuka & Oka's T = t sqrt(2 g / a).
+    x.timeScale = e.scalar("timeScale", std::sqrt(x.lengthScale / (2.0 * g)), Bounds::positive());
+    x.offset = front.sign * (e.scalar("x0", front.origin, Bounds::any()) - front.origin);
+    x.releaseTime = e.scalar("releaseTime", 0.0, Bounds::any());
+    x.errorScale = e.scalar("errorScale", x.lengthScale, Bounds::positive());
+    try {
+      x.points = readExperimentFile(x.file);
+    } catch (const InputError& error) {
+      // A file that is not there: say which entry asked for it.
+      if (!fs::exists(x.file)) all.fail(name, error.what());
+      throw;
+    }
+    experiments.push_back(std::move(x));
+  }
+  return experiments;
 }
 
 }  // namespace
@@ -61,10 +109,10 @@ std::string DamBreakReference::describe() const {
   return "";
 }
 
-WaveFrontSettings readWaveFrontSettings(const Dictionary& dict) {
-  std::vector<std::string> keys = {"direction", "origin",  "minBodyFraction", "linkLength",
-                                   "boreHeight", "gauges", "reference",       "plot",
-                                   "plotCurves"};
+WaveFrontSettings readWaveFrontSettings(const Dictionary& dict, const fs::path& caseDir) {
+  std::vector<std::string> keys = {
+      "direction", "origin",      "minBodyFraction", "linkLength", "boreHeight", "gauges",
+      "reference", "experiments", "errorWindow",     "errorCurve", "plot",       "plotCurves"};
   keys.insert(keys.end(), commonFunctionKeys.begin(), commonFunctionKeys.end());
   dict.allowOnly(keys);
   WaveFrontSettings s;
@@ -84,6 +132,18 @@ WaveFrontSettings readWaveFrontSettings(const Dictionary& dict) {
     }
   }
   s.reference = readReference(dict);
+  s.experiments = readExperiments(dict, s.front, caseDir);
+  const std::vector<double> window =
+      dict.scalarList("errorWindow", {s.errorWindow[0], s.errorWindow[1]}, {2}, Bounds::any());
+  if (!(window[1] > window[0])) {
+    dict.fail("errorWindow", fmt::format("expected [t0, t1] with t1 > t0 (s), got [{}, {}]",
+                                         window[0], window[1]));
+  }
+  s.errorWindow = {window[0], window[1]};
+  // Stoker's solution is a bore, Ritter's a front: compare what the case tracks.
+  s.errorOfBore = dict.word("errorCurve", s.bore ? "bore" : "front", {"front", "bore"}) == "bore";
+  if (s.errorOfBore && !s.bore)
+    dict.fail("errorCurve", "the bore is compared only when boreHeight is given");
   s.plot = dict.boolean("plot", true);
   // On a wet bed the front is the far end of the still layer: draw the bore there by default.
   const std::vector<std::string> curves =
@@ -176,8 +236,12 @@ void WaveFront::execute(const io::ParticleFileData& particles) {
     data_ << header(particles);
     firstTime_ = particles.time;
   }
+  const std::vector<double> row = measure(particles);
+  times_.push_back(row[0]);
+  fronts_.push_back(row[1]);
+  if (settings_.bore) bores_.push_back(row[2]);
   std::string line;
-  for (const double v : measure(particles)) {
+  for (const double v : row) {
     if (!line.empty()) line += ' ';
     line += formatValue(v);
   }
@@ -201,35 +265,112 @@ void WaveFront::writeReference(const fs::path& file) const {
   if (!out) throw InputError(fmt::format("{}: cannot write the file", file.string()));
 }
 
+void WaveFront::writeExperiment(const Experiment& experiment, const fs::path& file) const {
+  std::string text = fmt::format(
+      "# {}: constant/experiments/{}.dat as time = {} + T {} s, distance = {} + Z {} m\n"
+      "# T Z time distance\n",
+      experiment.name, experiment.name, experiment.releaseTime, experiment.timeScale,
+      experiment.offset, experiment.lengthScale);
+  for (const ExperimentPoint& p : experiment.points) {
+    text += fmt::format("{} {} {} {}\n", formatValue(p.T), formatValue(p.Z),
+                        formatValue(experiment.time(p)), formatValue(experiment.distance(p)));
+  }
+  std::ofstream out(file, std::ios::trunc);
+  out << text;
+  if (!out) throw InputError(fmt::format("{}: cannot write the file", file.string()));
+}
+
 void WaveFront::writePlotScript(const fs::path& file) const {
   const bool reference = settings_.reference.type != DamBreakReference::Type::none;
   std::vector<std::string> curves;
   if (settings_.plotFront) curves.push_back("'waveFront.dat' using 1:2 with lines lw 2 title 'front'");
   if (settings_.plotBore) curves.push_back("'waveFront.dat' using 1:3 with lines lw 2 title 'bore'");
+  if (reference) {
+    curves.push_back(
+        fmt::format("'reference.dat' using 1:2 with lines dt 2 lw 2 lc rgb 'black' title '{}'",
+                    settings_.reference.type == DamBreakReference::Type::stoker
+                        ? "Stoker bore (instantaneous release)"
+                        : "Ritter front (instantaneous release)"));
+  }
+  // Experiments as points (their files hold the dimensional columns 3 and 4).
+  const std::array<int, 6> pointTypes = {7, 5, 9, 11, 13, 4};
+  for (std::size_t k = 0; k < settings_.experiments.size(); ++k) {
+    curves.push_back(
+        fmt::format("'experiment_{}.dat' using 3:4 with points pt {} ps 1.3 title '{}' noenhanced",
+                    settings_.experiments[k].name, pointTypes[k % pointTypes.size()],
+                    settings_.experiments[k].name));
+  }
   std::string plot = "plot ";
   for (std::size_t k = 0; k < curves.size(); ++k) plot += (k ? ", " : "") + curves[k];
-  if (reference) {
-    plot += fmt::format("{}'reference.dat' using 1:2 with lines dt 2 lw 2 lc rgb 'black' title '{}'",
-                        curves.empty() ? "" : ", ",
-                        settings_.reference.type == DamBreakReference::Type::stoker
-                            ? "Stoker bore (instantaneous release)"
-                            : "Ritter front (instantaneous release)");
+  // The run's times only (experiments may go on beyond), and the ends of the error window.
+  std::string ranges;
+  if (!settings_.experiments.empty())
+    ranges += fmt::format("set xrange [{}:{}]\n", firstTime_, lastTime_);
+  for (const double t : settings_.errorWindow) {
+    if (std::isfinite(t) && t > firstTime_ && t < lastTime_) {
+      ranges += fmt::format(
+          "set arrow from first {}, graph 0 to first {}, graph 1 nohead dt 4 lw 1.5 lc rgb "
+          "'dark-red'\n",
+          t, t);
+    }
   }
   const std::string text = fmt::format(
       "# gnuplot script written by waveFront: gnuplot waveFront.gp gives waveFront.png\n"
       "set terminal pngcairo size 900,600 font ',11'\n"
       "set output 'waveFront.png'\n"
-      "set title 'Wave front: {}'\n"
+      "set title 'Wave front: {}' noenhanced\n"
       "set xlabel 'time (s)'\n"
       "set ylabel 'distance from {} = {} m (m)'\n"
       "set key left top\n"
       "set grid\n"
+      "{}"
       "{}\n",
       context().caseDir.filename().string(), settings_.front.axis == 0 ? 'x' : 'y',
-      settings_.front.origin, plot);
+      settings_.front.origin, ranges, plot);
   std::ofstream out(file, std::ios::trunc);
   out << text;
   if (!out) throw InputError(fmt::format("{}: cannot write the file", file.string()));
+}
+
+void WaveFront::writeErrors(const fs::path& file) const {
+  const auto& f = settings_.front;
+  const auto& series = settings_.errorOfBore ? bores_ : fronts_;
+  const double t0 = std::max(settings_.errorWindow[0], firstTime_);
+  const double t1 = std::min(settings_.errorWindow[1], lastTime_);
+  std::vector<FrontError> errors;
+  const auto& r = settings_.reference;
+  if (r.type != DamBreakReference::Type::none) {
+    std::vector<double> differences;
+    for (std::size_t k = 0; k < times_.size(); ++k) {
+      if (times_[k] < t0 || times_[k] > t1) continue;
+      differences.push_back(series[k] - r.position(times_[k], f.origin, f.sign));
+    }
+    errors.push_back(frontError(r.type == DamBreakReference::Type::stoker ? "stoker" : "ritter", t0,
+                                t1, differences, r.errorScale));
+  }
+  for (const Experiment& e : settings_.experiments) {
+    errors.push_back(frontErrorAgainst(e, times_, series, t0, t1));
+  }
+  const char axis = f.axis == 0 ? 'x' : 'y';
+  const std::string curve = settings_.errorOfBore ? "bore" : "front";
+  const std::string description = fmt::format(
+      "# waveFront error of case {}: the {} (along {}{} from {} = {} m) against each reference\n"
+      "# window: errorWindow [{}, {}] s within the run's times {} to {} s; an analytical reference "
+      "(stoker, ritter) at each of the run's times in it; an experiment at each of its points in "
+      "it, the run's {} interpolated linearly between its written times\n",
+      fs::absolute(context().caseDir).lexically_normal().filename().string(), curve,
+      f.sign > 0 ? '+' : '-', axis, axis, f.origin, settings_.errorWindow[0],
+      settings_.errorWindow[1], formatValue(firstTime_), formatValue(lastTime_), curve);
+  std::ofstream out(file, std::ios::trunc);
+  out << errorTable(errors, description);
+  if (!out) throw InputError(fmt::format("{}: cannot write the file", file.string()));
+  log::info("waveFront: error of the {} in {}:", curve, file.string());
+  for (const FrontError& e : errors) {
+    log::info("  {}: {} points in [{}, {}] s: rms {} m ({} of {} m), max {} m, mean {} m", e.name,
+              e.points, formatValue(e.t0), formatValue(e.t1), formatValue(e.rms),
+              formatValue(e.relativeRms()), formatValue(e.scale), formatValue(e.max),
+              formatValue(e.mean));
+  }
 }
 
 void WaveFront::end() {
@@ -237,6 +378,12 @@ void WaveFront::end() {
   data_.close();
   if (settings_.reference.type != DamBreakReference::Type::none) {
     writeReference(directory_ / "reference.dat");
+  }
+  if (settings_.reference.type != DamBreakReference::Type::none || !settings_.experiments.empty()) {
+    writeErrors(directory_ / "error.dat");
+  }
+  for (const Experiment& e : settings_.experiments) {
+    writeExperiment(e, directory_ / ("experiment_" + e.name + ".dat"));
   }
   if (!settings_.plot || rows_ < 2) return;  // a curve needs two times
   writePlotScript(directory_ / "waveFront.gp");
@@ -260,8 +407,8 @@ void WaveFront::end() {
 }
 
 std::unique_ptr<FunctionObject> makeWaveFront(const Dictionary& dict, const FunctionObjectContext& context) {
-  return std::make_unique<WaveFront>(readWaveFrontSettings(dict), readInterpolation(context.caseDir),
-                                     context);
+  return std::make_unique<WaveFront>(readWaveFrontSettings(dict, context.caseDir),
+                                     readInterpolation(context.caseDir), context);
 }
 
 }  // namespace sph::postProcess

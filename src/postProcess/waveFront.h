@@ -3,14 +3,18 @@
 // wet bed and the water height at gauge stations, one row per time in
 // postProcessing/<name>/<first time>/waveFront.dat; at the end a PNG plot of the front and
 // bore against time with the analytical reference (Stoker's bore on a wet bed, Ritter's front
-// on a dry one), drawn by gnuplot.
+// on a dry one) and experimental data sets as points, drawn by gnuplot; and error.dat, the
+// error of the front (or bore) against each reference over a time window (frontError.h).
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "postProcess/frontError.h"
 #include "postProcess/frontTracking.h"
 #include "postProcess/functionObject.h"
 #include "postProcess/probes.h"
@@ -24,6 +28,7 @@ struct DamBreakReference {
   double h1 = 0.0;           // still layer depth downstream (m), Stoker only
   double g = 9.81;           // gravity (m/s^2)
   double releaseTime = 0.0;  // time of the (instantaneous) release (s)
+  double errorScale = 1.0;   // the length relative errors are divided by (m), default h0
 
   // Position of the bore (Stoker) or front (Ritter) at time t, from the same origin as the
   // front; x0 before the release.
@@ -40,13 +45,19 @@ struct WaveFrontSettings {
   };
   std::vector<Gauge> gauges;
   DamBreakReference reference;
+  std::vector<Experiment> experiments;  // constant/experiments/<name>.dat, read with the settings
+  std::array<double, 2> errorWindow = {-std::numeric_limits<double>::infinity(),
+                                       std::numeric_limits<double>::infinity()};  // s (default all)
+  bool errorOfBore = false;  // error.dat compares the bore (else the front)
   bool plot = true;
   bool plotFront = true, plotBore = false;  // the curves drawn
   std::string where;                        // "<file>:<line>" of the settings, for errors
 };
 
-// Reads the settings of system/waveFrontDict or of a controlDict functions entry.
-WaveFrontSettings readWaveFrontSettings(const Dictionary& dict);
+// Reads the settings of system/waveFrontDict or of a controlDict functions entry, and the
+// experimental data files they name (under caseDir).
+WaveFrontSettings readWaveFrontSettings(const Dictionary& dict,
+                                        const std::filesystem::path& caseDir = ".");
 
 class WaveFront : public FunctionObject {
  public:
@@ -54,7 +65,7 @@ class WaveFront : public FunctionObject {
 
   void check(const io::ParticleFileData& particles) const override;
   void execute(const io::ParticleFileData& particles) override;
-  void end() override;  // the plot
+  void end() override;  // error.dat, the plot
 
   // The columns of one row: time, front, [bore], [one height per gauge], mainBody, fluid.
   std::vector<double> measure(const io::ParticleFileData& particles) const;
@@ -62,7 +73,11 @@ class WaveFront : public FunctionObject {
  private:
   std::string header(const io::ParticleFileData& particles) const;
   void writeReference(const std::filesystem::path& file) const;
+  void writeExperiment(const Experiment& experiment, const std::filesystem::path& file) const;
   void writePlotScript(const std::filesystem::path& file) const;
+  // The error of the front (or bore) against the reference and each experiment: error.dat
+  // and the log.
+  void writeErrors(const std::filesystem::path& file) const;
 
   WaveFrontSettings settings_;
   SphInterpolation interpolation_;
@@ -70,6 +85,7 @@ class WaveFront : public FunctionObject {
   std::ofstream data_;
   double firstTime_ = 0.0, lastTime_ = 0.0;
   long rows_ = 0;
+  std::vector<double> times_, fronts_, bores_;  // the rows so far, for error.dat
 };
 
 }  // namespace sph::postProcess

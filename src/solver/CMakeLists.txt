@@ -1,3 +1,4 @@
-add_library(sphSolver runControl.cpp caseState.cpp functionObjectList.cpp sphFoamRun.cpp benchmark.cpp)
+add_library(sphSolver runControl.cpp caseState.cpp energyFile.cpp functionObjectList.cpp sphFoamRun.cpp
+  benchmark.cpp)
 target_link_libraries(sphSolver PUBLIC sphIntegrators sphModels sphGeometry sphPostProcess sphIo sphCore
   OpenMP::OpenMP_CXX)

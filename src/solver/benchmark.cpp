@@ -120,7 +120,8 @@ BenchResult runCase(const BenchCase& c) {
     ModelSettings models = readModelSettings(Dictionary::read(c.caseDir / "system" / "sphSchemes"));
     if (c.shepard) models.shepard = *c.shepard;
     if (c.xsph && !*c.xsph) models.xsph = XsphMode::off;
-    if (c.artificialViscosity) models.artificialViscosity = *c.artificialViscosity;
+    if (c.artificialViscosity)
+      models.viscosity = *c.artificialViscosity ? ViscosityModel::artificial : ViscosityModel::none;
     const RunControl rc = readRunControl(Dictionary::read(c.caseDir / "system" / "controlDict"));
     const fs::path motionFile = c.caseDir / "constant" / "motionProperties";
     std::optional<Dictionary> motion;

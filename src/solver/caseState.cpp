@@ -16,9 +16,11 @@ std::string uniformTimeText(const TimeState& t, const std::string& name) {
       "value: {:.17g}\nname: \"{}\"\nindex: {}\ndeltaT: {:.17g}\n",
       t.value, name, t.index, t.deltaT);
   if (t.outflowParticles > 0) {
-    text += fmt::format("outflowParticles: {}\noutflowMass: {:.17g}\n", t.outflowParticles,
-                        t.outflowMass);
+    text += fmt::format("outflowParticles: {}\noutflowMass: {:.17g}\noutflowEnergy: {:.17g}\n",
+                        t.outflowParticles, t.outflowMass, t.outflowEnergy);
   }
+  if (t.boundaryWork != 0.0) text += fmt::format("boundaryWork: {:.17g}\n", t.boundaryWork);
+  if (t.initialEnergy) text += fmt::format("initialEnergy: {:.17g}\n", *t.initialEnergy);
   return text;
 }
 
@@ -60,13 +62,17 @@ TimeState readTimeState(const std::filesystem::path& timeDir, double directoryVa
   const auto file = timeDir / "uniform" / "time";
   if (!std::filesystem::exists(file)) return t;
   const Dictionary dict = Dictionary::read(file);
-  dict.allowOnly({"value", "name", "index", "deltaT", "outflowParticles", "outflowMass"});
+  dict.allowOnly({"value", "name", "index", "deltaT", "outflowParticles", "outflowMass",
+                  "outflowEnergy", "boundaryWork", "initialEnergy"});
   t.value = dict.scalar("value", Bounds::nonNegative());
   t.index = dict.integer("index", 0, 0, std::numeric_limits<long>::max());
   t.deltaT = dict.scalar("deltaT", 0.0, Bounds::nonNegative());
   t.outflowParticles =
       dict.integer("outflowParticles", 0, 0, std::numeric_limits<long>::max());
   t.outflowMass = dict.scalar("outflowMass", 0.0, Bounds::nonNegative());
+  t.outflowEnergy = dict.scalar("outflowEnergy", 0.0, Bounds::any());
+  t.boundaryWork = dict.scalar("boundaryWork", 0.0, Bounds::any());
+  if (dict.found("initialEnergy")) t.initialEnergy = dict.scalar("initialEnergy", Bounds::any());
   return t;
 }
 

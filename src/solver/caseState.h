@@ -3,6 +3,7 @@
 // <time>/uniform/time (exact time, step index, anything the scheme carries), so that a
 // restart from any time directory continues bitwise identically.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "io/particleFile.h"
@@ -15,6 +16,11 @@ struct TimeState {
   double deltaT = 0.0;  // last step taken (informative: the next one follows from the state)
   long outflowParticles = 0;  // fluid removed at outflow sides since the case started
   double outflowMass = 0.0;   // their mass (kg; per metre of width in 2D)
+  double outflowEnergy = 0.0;  // their mechanical energy as they left (J; per metre in 2D)
+  double boundaryWork = 0.0;   // work done on the fluid by moving boundaries since the start
+  // Mechanical energy of the fluid at the case's first time: the reference of the dissipated
+  // column of postProcessing/energy (absent in a time directory of an older sphFoam).
+  std::optional<double> initialEnergy;
 };
 
 struct WriteSettings {

@@ -12,9 +12,11 @@
 #include "core/dictionary.h"
 #include "core/domain.h"
 #include "core/log.h"
-#include "integrators/predictorCorrector.h"
+#include "integrators/timeIntegrator.h"
 #include "io/particleFile.h"
 #include "integrators/timeStep.h"
+#include "models/boundaryPower.h"
+#include "models/energy.h"
 #include "models/fluidProperties.h"
 #include "models/interaction.h"
 #include "models/modelSettings.h"
@@ -71,12 +73,13 @@ SimulationSetup<Dim> makeSimulationSetup(const io::ParticleFileData& particles,
 struct OutflowCount {
   long particles = 0;
   double mass = 0.0;  // kg (per metre of width in 2D)
+  double energy = 0.0;  // their mechanical energy as they left (J; per metre of width in 2D)
 };
 
 template <int Dim>
 class Simulation {
  public:
-  using Integrator = PredictorCorrector<Dim>;
+  using Integrator = TimeIntegrator<Dim>;
   // Verlet skin of the neighbour list, as a fraction of the support: lists are rebuilt (and
   // memory reordered by cell) when a particle has moved half of it, every 10 steps or so.
   static constexpr double skinFraction = 0.2;
@@ -89,11 +92,19 @@ class Simulation {
         neighbours_(setup_.domain, 2.0 * h_, skinFraction * 2.0 * h_),
         rates_(selectRates<Dim>(setup_.models)),
         shepard_(selectShepard<Dim>(setup_.models)),
+        integrator_(setup_.models.timeScheme),
         time_(time),
         stepIndex_(stepIndex) {
     const auto g = setup_.fluid.g;
     gravity_ = fromXyz<Dim>({g[0], g[1], g[2]});
-    coefficients_ = {h_, setup_.models.alpha, setup_.models.beta, setup_.models.xsphEpsilon};
+    const FluidProperties& fluid = setup_.fluid;
+    coefficients_ = {h_,
+                     setup_.models.alpha,
+                     setup_.models.beta,
+                     setup_.models.xsphEpsilon,
+                     fluid.nu,
+                     setup_.models.diffusionDelta * h_ * fluid.c0,
+                     fluid.rho0 / (fluid.c0 * fluid.c0)};
     setup_.boundaries.rho0 = setup_.fluid.rho0;
     // Boundary velocities follow the prescribed motion at the current time.
     for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -107,7 +118,11 @@ class Simulation {
   TimeStepLimits evaluate() {
     if (neighbours_.stale(particles_.position)) reorderAndRebuild();
     evaluateAt(particles_.position, particles_.velocity, particles_.density, ratesNow_);
-    return timeStepLimits(ratesNow_, state_, particles_.kind.data(), h_);
+    TimeStepLimits limits = timeStepLimits(ratesNow_, state_, particles_.kind.data(), h_);
+    if (setup_.models.viscosity == ViscosityModel::laminar && setup_.fluid.nu > 0.0) {
+      limits.viscous = 0.125 * h_ * h_ / setup_.fluid.nu;
+    }
+    return limits;
   }
 
   // Second half: advances by dt with the rates of evaluate(). The state before the step is kept
@@ -118,10 +133,15 @@ class Simulation {
     previous_.density = particles_.density;
     previous_.time = time_;
     previous_.stepIndex = stepIndex_;
+    previous_.boundaryWork = boundaryWork_;
     integrator_.advance(particles_, ratesNow_, time_, dt, setup_.boundaries,
                         [this](const auto& x, const auto& v, const auto& rho, Rates<Dim>& rates) {
                           evaluateAt(x, v, rho, rates);
                         });
+    // Work of the moving boundaries over the step: their power at the half-step state (the last
+    // evaluation, whose rates made the step) times dt.
+    if (boundaryPower_.active())
+      boundaryWork_ += dt * boundaryPower_(state_, particles_.kind, neighbours_, coefficients_);
     if (std::find(setup_.domain.periodic.begin(), setup_.domain.periodic.end(), true) !=
         setup_.domain.periodic.end()) {
       for (auto& x : particles_.position) setup_.domain.wrap(x);
@@ -234,6 +254,11 @@ class Simulation {
   // Fluid that left through an outflow side since the start of the case (restored on restart).
   const OutflowCount& outflow() const { return outflow_; }
   void setOutflow(const OutflowCount& count) { outflow_ = count; }
+  // Work done on the fluid by the moving boundaries since the start of the case (restored on
+  // restart), now and before the last step.
+  double boundaryWork() const { return boundaryWork_; }
+  double previousBoundaryWork() const { return previous_.boundaryWork; }
+  void setBoundaryWork(double work) { boundaryWork_ = work; }
   double smoothingLength() const { return h_; }
   const Tait& equationOfState() const { return eos_; }
   const SimulationSetup<Dim>& setup() const { return setup_; }
@@ -244,6 +269,7 @@ class Simulation {
     std::vector<double> density;
     double time = 0.0;
     long stepIndex = 0;
+    double boundaryWork = 0.0;
   };
 
   double maxSpeed(bool boundaries) const {
@@ -261,15 +287,20 @@ class Simulation {
     const std::size_t n = particles_.size();
     std::vector<std::uint32_t> keep;
     keep.reserve(n);
+    ExactSum leaving;  // exact: the energy carried out does not depend on the memory order
     for (std::size_t i = 0; i < n; ++i) {
       if (particles_.kind[i] == Kind::fluid && setup_.domain.leftThroughOutflow(particles_.position[i])) {
         ++outflow_.particles;
         outflow_.mass += particles_.mass[i];
+        leaving.add(mechanicalEnergy<Dim>(particles_.mass[i], particles_.position[i],
+                                          particles_.velocity[i], particles_.density[i], eos_,
+                                          gravity_));
       } else {
         keep.push_back(static_cast<std::uint32_t>(i));
       }
     }
     if (keep.size() == n) return;
+    outflow_.energy += leaving.value();
     particles_.reorder(keep);
     const auto select = [&](auto& values) {
       std::remove_reference_t<decltype(values)> kept(keep.size());
@@ -312,6 +343,8 @@ class Simulation {
   std::vector<double> filtered_;
   SavedState previous_;
   OutflowCount outflow_;
+  BoundaryPower<Dim> boundaryPower_{setup_.models, particles_.kind};  // inactive: no moving ones
+  double boundaryWork_ = 0.0;
   double time_;
   long stepIndex_;
 };

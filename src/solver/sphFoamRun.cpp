@@ -28,6 +28,7 @@
 #include "models/modelSettings.h"
 #include "models/motion.h"
 #include "solver/caseState.h"
+#include "solver/energyFile.h"
 #include "solver/functionObjectList.h"
 #include "solver/runControl.h"
 #include "solver/simulation.h"
@@ -136,7 +137,9 @@ class TimeLoop {
     metadata_ = in_.start;  // keeps the field data; particle arrays are refilled at each write
     lastWrittenTime_ = in_.startTime.value;
     sim_.emplace(std::move(setup), std::move(particles), in_.startTime.value, in_.startTime.index);
-    sim_->setOutflow({in_.startTime.outflowParticles, in_.startTime.outflowMass});
+    sim_->setOutflow({in_.startTime.outflowParticles, in_.startTime.outflowMass,
+                      in_.startTime.outflowEnergy});
+    sim_->setBoundaryWork(in_.startTime.boundaryWork);
     // A start state that is already broken is bad input, not a breakdown of this run.
     if (const std::string broken = sim_->breakdown(); !broken.empty()) {
       throw InputError(fmt::format("{}: the start state is not sound: {}",
@@ -151,7 +154,7 @@ class TimeLoop {
     log::info("Particles: {} ({} fluid, {} fixed boundary, {} moving boundary), {}D", p.size(),
               p.count(Kind::fluid), p.count(Kind::fixedBoundary), p.count(Kind::movingBoundary),
               Dim);
-    log::settings("Active models:", in_.models.describe(in_.start.dx));
+    log::settings("Active models:", in_.models.describe(in_.start.dx, in_.fluid.nu));
     log::info("Threads: {}", omp_get_max_threads());
     if (in_.control.adjustTimeStep) {
       log::info("Time step: cflNumber {}, at most {} s; below {:.4g} s it counts as a breakdown{}",
@@ -160,6 +163,7 @@ class TimeLoop {
     }
     log::info("Starting time loop at t = {} (step {})\n", sim_->time(), sim_->stepIndex());
     in_.functions.executeStart(in_.start, sim_->stepIndex());
+    openEnergyFile();
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -226,6 +230,7 @@ class TimeLoop {
       log::info("Outflow: {} fluid particles ({:.6g} kg{}) have left the domain since the start",
                 out.particles, out.mass, Dim == 2 ? " per metre" : "");
     }
+    reportEnergy();
     log::info(
         "Wall time {:.3f} s, {:.4g} particle-steps per second ({} evaluations per step, "
         "{:.1f} ns per particle-step, {} threads)",
@@ -305,11 +310,68 @@ class TimeLoop {
     return false;
   }
 
-  void write() { fillAndWrite(sim_->particles(), timeState(sim_->time(), sim_->stepIndex())); }
+  void write() {
+    fillAndWrite(sim_->particles(),
+                 timeState(sim_->time(), sim_->stepIndex(), sim_->boundaryWork()));
+  }
 
-  TimeState timeState(double value, long index) const {
+  TimeState timeState(double value, long index, double boundaryWork) const {
     const OutflowCount& out = sim_->outflow();
-    return {value, index, lastDeltaT_, out.particles, out.mass};
+    TimeState t;
+    t.value = value;
+    t.index = index;
+    t.deltaT = lastDeltaT_;
+    t.outflowParticles = out.particles;
+    t.outflowMass = out.mass;
+    t.outflowEnergy = out.energy;
+    t.boundaryWork = boundaryWork;
+    t.initialEnergy = initialEnergy_;
+    return t;
+  }
+
+  // Mass and energy bookkeeping (postProcessing/energy/<first time>/energy.dat): opened at the
+  // start with the row of the start state, unless a restart finds it there already.
+  void openEnergyFile() {
+    const FluidEnergy start = fluidEnergy(sim_->particles());
+    initialEnergy_ = in_.startTime.initialEnergy.value_or(start.mechanical());
+    const std::string first = io::listTimeDirectories(in_.caseDir).front().name;
+    energyFile_.emplace(in_.caseDir / "postProcessing" / "energy" / first / "energy.dat", Dim,
+                        sim_->time());
+    startEnergy_ = energyRecord(
+        start, timeState(sim_->time(), sim_->stepIndex(), sim_->boundaryWork()));
+    lastEnergy_ = startEnergy_;
+    if (!energyFile_->hasStartRow()) energyFile_->append(startEnergy_);
+  }
+
+  FluidEnergy fluidEnergy(const ParticleSet<Dim>& particles) const {
+    const auto g = sim_->setup().fluid.g;
+    return sph::fluidEnergy(particles, sim_->equationOfState(), fromXyz<Dim>({g[0], g[1], g[2]}));
+  }
+
+  EnergyRecord energyRecord(const FluidEnergy& fluid, const TimeState& time) const {
+    EnergyRecord r;
+    r.time = time.value;
+    r.fluid = fluid;
+    r.outflowMass = time.outflowMass;
+    r.outflowEnergy = time.outflowEnergy;
+    r.boundaryWork = time.boundaryWork;
+    r.initialEnergy = initialEnergy_;
+    return r;
+  }
+
+  // The energy change from the start to the last written time, in the end summary.
+  void reportEnergy() const {
+    const EnergyRecord &a = startEnergy_, &b = lastEnergy_;
+    if (!energyFile_ || b.time == a.time) return;
+    const char* unit = Dim == 2 ? "J/m" : "J";
+    log::info(
+        "Energy from t = {} to {}: kinetic {:.6g} -> {:.6g}, potential {:.6g} -> {:.6g}, "
+        "internal {:.6g} -> {:.6g} {}; work of moving boundaries {:.6g} {}; dissipated {:.6g} {} "
+        "({})",
+        a.time, b.time, a.fluid.kinetic, b.fluid.kinetic, a.fluid.potential, b.fluid.potential,
+        a.fluid.internal, b.fluid.internal, unit, b.boundaryWork - a.boundaryWork, unit,
+        b.dissipated() - a.dissipated(), unit,
+        energyFile_->path().lexically_relative(in_.caseDir).string());
   }
 
   // The function objects due after this step, on the state as it is (or would be) written.
@@ -348,6 +410,9 @@ class TimeLoop {
   }
 
   void fillAndWrite(const ParticleSet<Dim>& particles, const TimeState& time) {
+    // The energy row first: a time directory on disk always has its row.
+    lastEnergy_ = energyRecord(fluidEnergy(particles), time);
+    if (energyFile_) energyFile_->append(lastEnergy_);
     fillState(particles, time.value);
     // A name already taken by another time of this run (too few digits for the step) gets
     // more digits rather than overwriting it, as OpenFOAM does.
@@ -400,12 +465,14 @@ class TimeLoop {
   void handleBreakdown(const std::string& what) {
     // The last good state becomes a normal time directory; the broken one goes to .failed.
     // (Particles removed at an outflow in the last step are gone from both states.)
-    const TimeState good = timeState(sim_->previousTime(), sim_->previousStepIndex());
+    const TimeState good =
+        timeState(sim_->previousTime(), sim_->previousStepIndex(), sim_->previousBoundaryWork());
     if (lastWrittenTime_ != good.value) fillAndWrite(sim_->previousState(), good);
     finishWriting();
     fillState(sim_->particles(), sim_->time());
     const fs::path failed = writeFailedState(
-        in_.caseDir, metadata_, timeState(sim_->time(), sim_->stepIndex()), writeSettings_);
+        in_.caseDir, metadata_, timeState(sim_->time(), sim_->stepIndex(), sim_->boundaryWork()),
+        writeSettings_);
     fmt::print(stderr,
                "sphFoam: numerical breakdown at t = {} (step {}): {}; last good state in {}, "
                "broken state in {}; likely cause: {}\n",
@@ -423,9 +490,11 @@ class TimeLoop {
           "adjustTimeStep true, or a smaller deltaT)",
           lastDeltaT_, lastDeltaT_ / lastStableDeltaT_, lastStableDeltaT_);
     }
-    if (!in_.models.artificialViscosity) {
-      return "no artificial viscosity (system/sphSchemes viscosity.model: none): the scheme needs "
-             "some dissipation, artificial viscosity (alpha 0.01 to 0.1) or a density filter";
+    if (!in_.models.artificialViscosity() &&
+        in_.models.densityDiffusion == DensityDiffusion::none) {
+      return "no artificial viscosity and no density diffusion (system/sphSchemes): the scheme "
+             "needs some dissipation, artificial viscosity (alpha 0.01 to 0.1) or "
+             "densityDiffusion (delta 0.1)";
     }
     if (c.cflNumber > 0.3) {
       return fmt::format("cflNumber {} is large (system/controlDict; 0.2 is safe)", c.cflNumber);
@@ -453,10 +522,11 @@ class TimeLoop {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     log::info(
         "Time = {:<8} deltaT = {:.4e}  steps = {:<7} particles = {}  max|U| = {:.4f} m/s  "
-        "rho = [{:.2f}, {:.2f}]  elapsed = {:.2f} s",
+        "rho = [{:.2f}, {:.2f}]  E = {:.6g} {} (dissipated {:.3g})  elapsed = {:.2f} s",
         io::timeName(sim_->time(), in_.control.timePrecision), lastDeltaT_,
         sim_->stepIndex() - lastStepsAtWrite_, sim_->particles().size(), sim_->maxFluidSpeed(),
-        rhoMin, rhoMax, elapsed);
+        rhoMin, rhoMax, lastEnergy_.fluid.mechanical(), Dim == 2 ? "J/m" : "J",
+        lastEnergy_.dissipated(), elapsed);
     lastStepsAtWrite_ = sim_->stepIndex();
     std::fflush(stdout);
   }
@@ -514,6 +584,9 @@ class TimeLoop {
   std::vector<std::string> written_;             // by this run, oldest first (for purgeWrite)
   std::map<std::string, double> writtenValues_;  // name -> time, to catch name collisions
   std::future<void> pendingWrite_;                // the time directory being written
+  std::optional<EnergyFile> energyFile_;          // postProcessing/energy/<first time>/energy.dat
+  double initialEnergy_ = 0.0;                    // mechanical energy at the case's first time
+  EnergyRecord startEnergy_, lastEnergy_;         // at the start and the last written time
 };
 
 }  // namespace

@@ -1,12 +1,16 @@
 #pragma once
 // Helpers for end-to-end case tests: copy a tutorial into a scratch directory, edit its
 // dictionaries, run the applications as a user would, and read the results back.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -15,6 +19,7 @@
 
 #include "io/particleFile.h"
 #include "io/timeDirectories.h"
+#include "models/tait.h"
 #include "postProcess/frontTracking.h"
 
 namespace sph::test {
@@ -140,5 +145,60 @@ class Case {
  private:
   fs::path dir_;
 };
+
+// A postProcessing data file (energy.dat, waveFront.dat): the column names of its "# Time ..."
+// comment line and the rows as written, so that tests can compare digits exactly.
+struct DataTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+
+  std::size_t column(const std::string& name) const {
+    const auto at = std::find(columns.begin(), columns.end(), name);
+    if (at == columns.end()) throw std::runtime_error("no column " + name);
+    return static_cast<std::size_t>(at - columns.begin());
+  }
+  const std::string& text(std::size_t row, const std::string& name) const {
+    return rows.at(row).at(column(name));
+  }
+  double value(std::size_t row, const std::string& name) const {
+    return std::stod(text(row, name));
+  }
+};
+
+inline DataTable readDataTable(const fs::path& file) {
+  DataTable table;
+  std::istringstream in(readText(file));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::vector<std::string> fields;
+    for (std::string w; words >> w;) fields.push_back(w);
+    if (fields.empty()) continue;
+    if (fields[0] == "#") {
+      if (fields.size() > 1 && fields[1] == "Time")
+        table.columns.assign(fields.begin() + 1, fields.end());
+      continue;
+    }
+    table.rows.push_back(fields);
+  }
+  return table;
+}
+
+// The elastic energy sum m e(rho) (Tait::internalEnergy) of the boundary particles of a state,
+// which energy.dat leaves out (fluid only): dynamic boundary particles start compressed
+// hydrostatically and hand part of it to the fluid as they relax. B = c0^2 rho0 / gamma is
+// read off the state's own pressures (of its most compressed particle).
+inline double boundaryElasticEnergy(const io::ParticleFileData& p, double rho0,
+                                    double gamma = 7.0) {
+  std::size_t densest = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.density[i] > p.density[densest]) densest = i;
+  const double B = p.pressure[densest] / (std::pow(p.density[densest] / rho0, gamma) - 1.0);
+  const Tait eos(rho0, gamma, std::sqrt(B * gamma / rho0));
+  double energy = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] != 0) energy += p.mass[i] * eos.internalEnergy(p.density[i]);
+  return energy;
+}
 
 }  // namespace sph::test

@@ -98,6 +98,9 @@ TEST(CrashSafety, TwentyKillsLoseNothingAndTheRestartIsExact) {
   EXPECT_EQ(readText(killed.dir() / "0.15" / "particles.vtp"),
             readText(full.dir() / "0.15" / "particles.vtp"))
       << "the run that was killed 20 times ends elsewhere than the uninterrupted one";
+  // Its energy.dat too: every restart dropped the rows after its start time and wrote them again.
+  EXPECT_EQ(readText(killed.dir() / "postProcessing" / "energy" / "0" / "energy.dat"),
+            readText(full.dir() / "postProcessing" / "energy" / "0" / "energy.dat"));
 }
 
 }  // namespace sph::test

@@ -4,6 +4,7 @@
 
 #include "caseRunner.h"
 #include "core/dictionary.h"
+#include "postProcess/functionObject.h"
 
 namespace sph::test {
 
@@ -54,6 +55,24 @@ TEST(Outflow, WaterLeavingThroughAnOpenSideIsRemovedAndCounted) {
   }
   EXPECT_NE(r.output.find(fmt::format("Outflow: {} fluid particles", removed)), std::string::npos)
       << r.output;
+
+  // energy.dat: what is in the domain plus what left is the initial mass, at every time (to the
+  // 10 digits written), and the energy the water carried out is accounted for.
+  const DataTable e = readDataTable(c.dir() / "postProcessing" / "energy" / "0" / "energy.dat");
+  ASSERT_EQ(e.rows.size(), 4u);
+  const double initial = e.value(0, "mass");
+  EXPECT_EQ(e.text(0, "outflowMass"), "0");
+  for (std::size_t k = 0; k < e.rows.size(); ++k) {
+    EXPECT_NEAR(e.value(k, "mass") + e.value(k, "outflowMass"), initial, 1e-9 * initial);
+  }
+  EXPECT_EQ(e.text(3, "outflowMass"), postProcess::formatValue(removedMass));
+  const double outflowEnergy = state.scalar("outflowEnergy", Bounds::any());
+  EXPECT_EQ(e.text(3, "outflowEnergy"), postProcess::formatValue(outflowEnergy));
+  // The water leaves falling over the end of the bed (z = 0) to the domain's edge at
+  // z = -0.05 m, faster than the 0.42 m/s it runs off at: between
+  // m (g z + v^2/2) with z = -0.05 m, v = 0 and z = 0, v = 2 m/s per kg.
+  EXPECT_GT(outflowEnergy, removedMass * (-9.81 * 0.05));
+  EXPECT_LT(outflowEnergy, removedMass * 0.5 * 2.0 * 2.0);
 }
 
 // A restart carries the count on and continues bitwise as the uninterrupted run.
@@ -71,6 +90,9 @@ TEST(Outflow, RestartKeepsTheCountAndIsExact) {
             readText(full.dir() / "0.3" / "particles.vtp"));
   EXPECT_EQ(readText(restarted.dir() / "0.3" / "uniform" / "time"),
             readText(full.dir() / "0.3" / "uniform" / "time"));
+  // energy.dat: the run to 0.2 continued to 0.3 appends the same rows as the one run to 0.3.
+  EXPECT_EQ(readText(restarted.dir() / "postProcessing" / "energy" / "0" / "energy.dat"),
+            readText(full.dir() / "postProcessing" / "energy" / "0" / "energy.dat"));
 }
 
 // Without the outflow declared, water leaving the domain is a breakdown (exit 2) that names it.

@@ -40,6 +40,10 @@ TEST(PostProcess, FunctionObjectsAndApplicationsWriteTheSameFiles) {
   ASSERT_EQ(dataRows(pressure).size(), 6u) << pBySolver;
   EXPECT_TRUE(fs::exists(front.parent_path() / "waveFront.png")) << "no plot";
   EXPECT_TRUE(fs::exists(front.parent_path() / "reference.dat"));
+  // The bore against Stoker at the 6 times (the whole run: no errorWindow).
+  const fs::path error = front.parent_path() / "error.dat";
+  const std::string errorBySolver = readText(error);
+  EXPECT_NE(errorBySolver.find("\nstoker 0 0.1 6 "), std::string::npos) << errorBySolver;
 
   // The applications on the written times, with the same settings (taken from controlDict;
   // surfaceExtract's from system/surfaceExtractDict, which asks for what the defaults give).
@@ -49,6 +53,7 @@ TEST(PostProcess, FunctionObjectsAndApplicationsWriteTheSameFiles) {
   const RunResult probes = c.run("probes");
   ASSERT_EQ(probes.exitCode, 0) << probes.errors;
   EXPECT_EQ(readText(front), frontBySolver);
+  EXPECT_EQ(readText(error), errorBySolver);
   EXPECT_EQ(readText(pressure), pBySolver);
   EXPECT_EQ(readText(velocity), uBySolver);
   const RunResult surfaces = c.run("surfaceExtract", 2, "-time 0.1");

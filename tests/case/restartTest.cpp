@@ -1,5 +1,7 @@
 // A restart from a time directory continues exactly as the uninterrupted run, and the output
-// is the same byte for byte on every run and for any number of threads.
+// is the same byte for byte on every run and for any number of threads: the time directories
+// and postProcessing/energy/0/energy.dat (whose rows after the restart time are dropped and
+// written again).
 #include <string>
 
 #include <fmt/format.h>
@@ -38,6 +40,11 @@ TEST(Restart, RestartFromPointOneGivesTheSameStateAtPointTwo) {
     EXPECT_EQ(readText(full.dir() / t / "uniform" / "time"),
               readText(restarted.dir() / t / "uniform" / "time"));
   }
+  // The restart found the rows of 0.15 and 0.2 of the run it supersedes, dropped them and
+  // wrote them again.
+  const fs::path energy = fs::path("postProcessing") / "energy" / "0" / "energy.dat";
+  EXPECT_EQ(readText(full.dir() / energy), readText(restarted.dir() / energy));
+  EXPECT_EQ(readDataTable(restarted.dir() / energy).rows.size(), 5u);
 }
 
 // With writeControl runTime the steps do not land on write times; a restart from whatever time
@@ -58,6 +65,8 @@ TEST(Restart, RunTimeWriteControlRestartsExactly) {
   ASSERT_EQ(restarted.run("sphFoam").exitCode, 0);
   EXPECT_EQ(readText(full.dir() / "0.1" / "particles.vtp"),
             readText(restarted.dir() / "0.1" / "particles.vtp"));
+  EXPECT_EQ(readText(full.dir() / "postProcessing" / "energy" / "0" / "energy.dat"),
+            readText(restarted.dir() / "postProcessing" / "energy" / "0" / "energy.dat"));
 }
 
 // SIGTERM during a run: sphFoam finishes the step, writes the state, exits 143; with
@@ -96,7 +105,7 @@ TEST(Restart, SigtermWritesTheStateAndRestartContinues) {
 }
 
 TEST(Determinism, SameOutputOnRepeatedRunsAndAnyThreadCount) {
-  std::vector<std::string> outputs;
+  std::vector<std::string> outputs, energies;
   for (const auto& [name, threads] :
        std::vector<std::pair<std::string, int>>{{"determinism_2threads_a", 2},
                                                 {"determinism_2threads_b", 2},
@@ -106,9 +115,12 @@ TEST(Determinism, SameOutputOnRepeatedRunsAndAnyThreadCount) {
     ASSERT_EQ(c.run("sphFoam", threads).exitCode, 0);
     outputs.push_back(readText(c.dir() / "0.1" / "particles.vtp"));
     ASSERT_GT(outputs.back().size(), 1000u);
+    energies.push_back(readText(c.dir() / "postProcessing" / "energy" / "0" / "energy.dat"));
   }
   EXPECT_EQ(outputs[0], outputs[1]) << "two runs with 2 threads differ";
   EXPECT_EQ(outputs[0], outputs[2]) << "1 and 2 threads differ";
+  EXPECT_EQ(energies[0], energies[1]) << "energy.dat of two runs with 2 threads differ";
+  EXPECT_EQ(energies[0], energies[2]) << "energy.dat of 1 and 2 threads differ";
 }
 
 }  // namespace sph::test

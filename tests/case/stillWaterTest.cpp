@@ -10,12 +10,18 @@
 // dynamic boundary particles' own pressure is printed too: it is known to sit below the
 // hydrostatic value once the fluid settles a little away from the wall (the boundary "gap" of
 // dynamic boundary conditions), so it is not what a pressure gauge on the wall would read.
+//
+// The mass and energy of postProcessing/energy/0/energy.dat: see expectEnergyBookkeeping.
 #include <cmath>
 
 #include "caseRunner.h"
+#include "postProcess/functionObject.h"
 
 namespace sph::test {
 
+void expectEnergyBookkeeping(const Case& c);
+
+// (One run for the state and the energy: a run takes a minute.)
 TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
   Case c("stillWater", "stillWater_1s");
   c.runUntil(1.0, 0.1);
@@ -72,6 +78,53 @@ TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
             << " % (boundary particles on the bed: " << 100 * worstWallError << " %)\n";
   EXPECT_LT(worstSpeed, speedBound);
   EXPECT_LT(worstPressureError, 0.05);
+
+  SCOPED_TRACE("postProcessing/energy/0/energy.dat");
+  expectEnergyBookkeeping(c);
+}
+
+// Water at rest neither gains nor loses mechanical energy, but for two effects, each bounded:
+// - the dynamic boundary particles start with the hydrostatic density of the water beside them
+//   and relax to about half of it once the fluid settles a little away from the walls (the
+//   boundary gap), handing their elastic energy Ub to the fluid; energy.dat counts the fluid
+//   only, so its mechanical energy may rise by at most Ub(0) (0.23 J/m here);
+// - the settling motion and the acoustic oscillation it starts are damped by the artificial
+//   viscosity, which only takes energy: the fluid's energy plus the boundaries' never rises
+//   above its start (within the time scheme's error), and what it loses is at most what the
+//   settling had to give, again Ub(0) (the scale of the spurious motion: its kinetic energy is
+//   below 0.01 J/m, 4e-5 of the potential energy, 269 J/m above the tank's bed).
+// The mass of the water is constant exactly: the same n m in every row.
+void expectEnergyBookkeeping(const Case& c) {
+  const DataTable e = readDataTable(c.dir() / "postProcessing" / "energy" / "0" / "energy.dat");
+  const auto times = c.times();
+  ASSERT_EQ(e.rows.size(), times.size());
+  ASSERT_EQ(e.rows.size(), 11u);
+  const double rho0 = 1000.0;
+  const io::ParticleFileData start = c.particles("0");
+  long fluid = 0;
+  for (auto k : start.kind) fluid += k == 0;
+  const double boundary0 = boundaryElasticEnergy(start, rho0), E0 = e.value(0, "mechanical");
+  double worstRise = 0.0, worstLoss = 0.0, worstTotalRise = -1.0, worstKinetic = 0.0;
+  for (std::size_t r = 0; r < e.rows.size(); ++r) {
+    EXPECT_EQ(e.text(r, "Time"), times[r].name);
+    EXPECT_EQ(e.text(r, "mass"),
+              postProcess::formatValue(static_cast<double>(fluid) * start.mass[0]));
+    const double E = e.value(r, "mechanical");
+    const double boundary = boundaryElasticEnergy(c.particles(times[r].name), rho0);
+    worstRise = std::max(worstRise, E - E0);
+    worstLoss = std::max(worstLoss, E0 - E);
+    if (r > 0) worstTotalRise = std::max(worstTotalRise, (E + boundary) - (E0 + boundary0));
+    worstKinetic = std::max(worstKinetic, e.value(r, "kinetic"));
+    EXPECT_EQ(e.text(r, "boundaryWork"), "0");
+  }
+  std::cout << "fluid mechanical energy " << E0 << " J/m at t = 0; boundary particles' elastic "
+            << boundary0 << " J/m; largest rise " << worstRise << ", loss " << worstLoss
+            << ", rise of fluid + boundary " << worstTotalRise << " J/m; kinetic at most "
+            << worstKinetic << " J/m\n";
+  EXPECT_LT(worstRise, boundary0);
+  EXPECT_LT(worstLoss, boundary0);
+  EXPECT_LT(worstTotalRise, 0.0);
+  EXPECT_LT(worstKinetic, 0.01);
 }
 
 }  // namespace sph::test

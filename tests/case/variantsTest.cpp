@@ -1,5 +1,5 @@
 // The other code paths a user can switch on: the Shepard filter, the Wendland kernel, a faster
-// gate, 3D, and the breakdown path (exit code 2, last good state kept, restart from it).
+// gate, the symplectic scheme, density diffusion, 3D, and the breakdown path (exit code 2, last good state kept, restart from it).
 #include <cmath>
 
 #include "caseRunner.h"
@@ -42,7 +42,13 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"wendland", "system/sphSchemes", "kernel", "wendlandC2",
                               "kernel            wendlandC2"},
                       Variant{"gate2", "constant/motionProperties", "gate.velocity", "[0, 0, 2.0]",
-                              "gate.velocity: [0, 0, 2]"}),
+                              "gate.velocity: [0, 0, 2]"},
+                      Variant{"symplectic", "system/sphSchemes", "timeScheme", "symplectic",
+                              "time scheme       symplectic"},
+                      Variant{"molteniColagrossi", "system/sphSchemes", "densityDiffusion.model",
+                              "molteniColagrossi", "density diffusion Molteni & Colagrossi"},
+                      Variant{"fourtakas", "system/sphSchemes", "densityDiffusion.model",
+                              "fourtakas", "density diffusion Fourtakas et al."}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

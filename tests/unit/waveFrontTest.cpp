@@ -1,14 +1,19 @@
 // Unit tests of the wave front (src/postProcess/frontTracking.h, waveFront.h) on synthetic
-// particle sets with known answers, and of Stoker's and Ritter's dam-break solutions
-// (src/postProcess/damBreakSolutions.h) against the shallow-water balances they solve.
+// particle sets with known answers, of Stoker's and Ritter's dam-break solutions
+// (src/postProcess/damBreakSolutions.h) against the shallow-water balances they solve, and of
+// the front's error against references and experimental data (src/postProcess/frontError.h)
+// on hand-made series with exact answers.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 
 #include "core/errors.h"
 #include "postProcess/damBreakSolutions.h"
+#include "postProcess/frontError.h"
 #include "postProcess/frontTracking.h"
 #include "postProcess/waveFront.h"
 
@@ -197,6 +202,20 @@ TEST(WaveFront, BadSettingsNameTheKey) {
   fails("reference: {type: stoker, x0: 0.38, h0: 0.15, h1: 0.3}\n", "h1");
   fails("reference: {type: wave}\n", "type");
   fails("gauges: [[0.8]]\n", "gauges[0]: expected a list of 2 or 3 numbers");
+  fails("errorWindow: [0.3, 0.1]\n",
+        "errorWindow: expected [t0, t1] with t1 > t0 (s), got [0.3, 0.1]");
+  fails("errorWindow: [0.3]\n", "errorWindow");
+  fails("errorCurve: bore\n", "errorCurve: the bore is compared only when boreHeight is given");
+  fails("reference: {type: ritter, x0: 0.1, h0: 0.2, errorScale: 0}\n", "reference.errorScale");
+  fails("experiments: {mm: {timeScale: 0.1}}\n",
+        "experiments.mm: missing required key 'lengthScale'");
+  fails("experiments: {mm: {lengthScale: 0.1, lenghtScale: 1}}\n", "did you mean 'lengthScale'");
+  fails("experiments: {'../mm': {lengthScale: 0.1}}\n", "experiments.../mm: an experiment's name");
+  // A data file that is not there: the entry that asks for it and the file.
+  fails("experiments: {mm: {lengthScale: 0.1}}\n",
+        "waveFrontDict:1: experiments.mm: " +
+            (c.dir / "constant" / "experiments" / "mm.dat").string() +
+            ": cannot read the experimental data: no such file");
   // Checked against the case before anything is written.
   const auto checkFails = [&](const std::string& text, const std::string& expected) {
     auto object = makeFunctionObject("waveFront", sph::Dictionary::parse(text, "waveFrontDict"),
@@ -217,6 +236,214 @@ TEST(WaveFront, BadSettingsNameTheKey) {
   } catch (const sph::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'waveFront'"), std::string::npos) << e.what();
   }
+}
+
+// An experimental data file: '#' comments and blank lines skipped, two numbers a line.
+TEST(FrontError, ReadsAnExperimentFile) {
+  ScratchCase c;
+  const fs::path file = c.dir / "mm.dat";
+  std::ofstream(file)
+      << "# Martin & Moyce (1952)\n# T Z\n\n0.832 1.217\n  1.219\t1.474  # a comment\n"
+         "2.5e0 3\n";
+  const std::vector<ExperimentPoint> points = readExperimentFile(file);
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0].T, 0.832);
+  EXPECT_EQ(points[0].Z, 1.217);
+  EXPECT_EQ(points[0].line, 4);
+  EXPECT_EQ(points[1].T, 1.219);
+  EXPECT_EQ(points[1].Z, 1.474);
+  EXPECT_EQ(points[2].T, 2.5);
+  EXPECT_EQ(points[2].line, 6);
+}
+
+TEST(FrontError, BadExperimentFilesNameTheFileAndLine) {
+  ScratchCase c;
+  const fs::path file = c.dir / "bad.dat";
+  const auto fails = [&](const std::string& text, const std::string& expected) {
+    std::ofstream(file, std::ios::trunc) << text;
+    try {
+      readExperimentFile(file);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const sph::InputError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(file.string() + expected), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+    }
+  };
+  fails("# T Z\n0.8 1.2\n1.2 abc\n",
+        ":3: expected two numbers 'T Z' (nondimensional time and distance), got '1.2 abc'");
+  fails("0.8 1.2 7\n", ":1: expected two numbers 'T Z'");
+  fails("0.8\n", ":1: expected two numbers 'T Z'");
+  fails("0.8, 1.2\n", ":1: expected two numbers 'T Z'");
+  fails("0 1\n0.5 nan\n", ":2: expected finite numbers, got '0.5 nan'");
+  fails("1 inf\n", ":1: expected finite numbers");
+  fails("# only a header\n\n", ":2: no data points");
+  fails("", ":1: no data points");
+  fs::remove(file);
+  try {
+    readExperimentFile(file);
+    ADD_FAILURE() << "no error for a missing file";
+  } catch (const sph::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file.string() + ": cannot read the experimental data: no such file");
+  }
+}
+
+TEST(FrontError, InterpolatesLinearlyWithoutExtrapolating) {
+  const std::vector<double> t = {0.0, 1.0, 2.0}, y = {0.0, 10.0, 30.0};
+  EXPECT_EQ(interpolate(t, y, 0.0), 0.0);
+  EXPECT_EQ(interpolate(t, y, 0.5), 5.0);
+  EXPECT_EQ(interpolate(t, y, 1.0), 10.0);
+  EXPECT_EQ(interpolate(t, y, 1.25), 15.0);
+  EXPECT_EQ(interpolate(t, y, 2.0), 30.0);
+  EXPECT_TRUE(std::isnan(interpolate(t, y, -0.25)));
+  EXPECT_TRUE(std::isnan(interpolate(t, y, 2.25)));
+  EXPECT_TRUE(std::isnan(interpolate({}, {}, 0.0)));
+  const std::vector<double> gap = {0.0, std::nan(""), 30.0};  // no bore at t = 1
+  EXPECT_TRUE(std::isnan(interpolate(t, gap, 0.5)));
+  EXPECT_TRUE(std::isnan(interpolate(t, gap, 1.5)));
+}
+
+TEST(FrontError, RmsMaxAndMeanOfTheDifferences) {
+  // d = 1, -3, 3, -1 and a NaN (nothing to measure) left out: rms sqrt(20 / 4) = sqrt(5).
+  const FrontError e = frontError("x", 0.1, 0.2, {1.0, -3.0, std::nan(""), 3.0, -1.0}, 2.0);
+  EXPECT_EQ(e.name, "x");
+  EXPECT_EQ(e.t0, 0.1);
+  EXPECT_EQ(e.t1, 0.2);
+  EXPECT_EQ(e.points, 4);
+  EXPECT_DOUBLE_EQ(e.rms, std::sqrt(5.0));
+  EXPECT_EQ(e.max, 3.0);
+  EXPECT_EQ(e.mean, 0.0);
+  EXPECT_EQ(e.scale, 2.0);
+  EXPECT_DOUBLE_EQ(e.relativeRms(), std::sqrt(5.0) / 2.0);
+  const FrontError none = frontError("none", 0.0, 1.0, {}, 1.0);
+  EXPECT_EQ(none.points, 0);
+  EXPECT_TRUE(std::isnan(none.rms) && std::isnan(none.max) && std::isnan(none.mean));
+}
+
+TEST(FrontError, AgainstAnExperimentTheRunIsInterpolatedToItsTimes) {
+  // The run: front 0, 1, 3 m at t = 0, 0.5, 1 s. The experiment: t = 0.5 T s, x = 2 Z m.
+  const std::vector<double> times = {0.0, 0.5, 1.0}, front = {0.0, 1.0, 3.0};
+  Experiment x;
+  x.name = "mm";
+  x.lengthScale = 2.0;
+  x.timeScale = 0.5;
+  x.errorScale = 0.25;
+  x.points = {{0.5, 0.5, 1},    // t = 0.25: run 0.5, experiment 1.0: d = -0.5
+              {1.5, 0.75, 2},   // t = 0.75: run 2.0, experiment 1.5: d = +0.5
+              {1.9, 1.0, 3},    // t = 0.95: outside the window [0, 0.8]
+              {3.0, 2.0, 4},    // t = 1.5: after the run's last time (no extrapolation)
+              {-1.0, 0.0, 5}};  // t = -0.5: before the run
+  FrontError e = frontErrorAgainst(x, times, front, 0.0, 0.8);
+  EXPECT_EQ(e.points, 2);
+  EXPECT_EQ(e.rms, 0.5);
+  EXPECT_EQ(e.max, 0.5);
+  EXPECT_EQ(e.mean, 0.0);
+  EXPECT_EQ(e.relativeRms(), 2.0);
+  // Shifted: x0 1 m further, released 0.25 s later.
+  x.offset = 1.0;
+  x.releaseTime = 0.25;
+  e = frontErrorAgainst(x, times, front, 0.0, 1.0);
+  // t = 0.5: run 1, experiment 2: d = -1; t = 1.0: run 3, experiment 2.5: d = +0.5;
+  // t = 1.2 is after the run.
+  EXPECT_EQ(e.points, 2);
+  EXPECT_DOUBLE_EQ(e.rms, std::sqrt(0.625));
+  EXPECT_EQ(e.max, 1.0);
+  EXPECT_EQ(e.mean, -0.25);
+  EXPECT_EQ(
+      errorTable({e}, "# test\n"),
+      "# test\n"
+      "# Columns: name (the reference), t0 t1 (the window compared, s), points (differences d = "
+      "front - reference compared), rms (sqrt of the mean of d^2, m), max (largest |d|, m), mean "
+      "(of d, m; > 0: the run is ahead), scale (m), relativeRms (rms / scale)\n"
+      "# name t0 t1 points rms max mean scale relativeRms\n"
+      "mm 0 1 2 0.790569415 1 -0.25 0.25 3.16227766\n");
+}
+
+// The function object with a dry-bed reference and an experiment: error.dat and the data of the
+// experiment in the time and distance of the run.
+TEST(WaveFront, WritesTheErrorAgainstRitterAndAnExperiment) {
+  ScratchCase c;
+  fs::create_directories(c.dir / "constant" / "experiments");
+  // A front that is 0.1 m ahead of T Z at t = 0 and on it at t = 0.1 (T = 1, Z = 1).
+  std::ofstream(c.dir / "constant" / "experiments" / "column.dat") << "# T Z\n0 0.5\n1 1\n5 3\n";
+  const sph::Dictionary dict = sph::Dictionary::parse(R"(
+reference: {type: ritter, x0: 0.4, h0: 0.1}
+experiments:
+  column: {lengthScale: 0.4, timeScale: 0.1}
+errorWindow: [0, 1]
+plot: false
+)",
+                                                      "waveFrontDict");
+  auto object = makeFunctionObject("waveFront", dict, {c.dir, "waveFront", 6});
+  ParticleFileData p = emptyCase();
+  addBlock(p, 0.0, 0.3, 0.0, 0.1);  // front 0.3 at t = 0
+  p.time = 0.0;
+  object->execute(p);
+  p = emptyCase();
+  addBlock(p, 0.0, 0.4, 0.0, 0.1);  // front 0.4 at t = 0.1
+  p.time = 0.1;
+  object->execute(p);
+  object->end();
+  const fs::path dir = c.dir / "postProcessing" / "waveFront" / "0";
+  std::ifstream in(dir / "error.dat");
+  ASSERT_TRUE(in) << "no error.dat";
+  std::map<std::string, std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream values(line);
+    std::string name;
+    values >> name;
+    for (double v; values >> v;) rows[name].push_back(v);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  // Ritter: x0 at t = 0 and 0.4 + 2 sqrt(0.981) 0.1 at t = 0.1, over the run's times [0, 0.1].
+  const double ritter = 0.4 + 2.0 * std::sqrt(9.81 * 0.1) * 0.1;
+  const std::vector<double> r = rows["ritter"];
+  ASSERT_EQ(r.size(), 8u);
+  EXPECT_EQ(r[0], 0.0);
+  EXPECT_EQ(r[1], 0.1);
+  EXPECT_EQ(r[2], 2.0);
+  const double d0 = 0.3 - 0.4, d1 = 0.4 - ritter;
+  EXPECT_NEAR(r[3], std::sqrt(0.5 * (d0 * d0 + d1 * d1)), 1e-9);
+  EXPECT_NEAR(r[4], std::abs(d1), 1e-9);
+  EXPECT_NEAR(r[5], 0.5 * (d0 + d1), 1e-9);
+  EXPECT_EQ(r[6], 0.1) << "the reference's errorScale defaults to h0";
+  // The experiment at T = 0 (t = 0, x = 0.2: d = 0.1) and T = 1 (t = 0.1, x = 0.4: d = 0); T = 5
+  // is after the run. Relative to lengthScale.
+  const std::vector<double> x = rows["column"];
+  ASSERT_EQ(x.size(), 8u);
+  EXPECT_EQ(x[2], 2.0);
+  EXPECT_NEAR(x[3], 0.1 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(x[4], 0.1, 1e-9);
+  EXPECT_NEAR(x[5], 0.05, 1e-9);
+  EXPECT_EQ(x[6], 0.4);
+  EXPECT_NEAR(x[7], 0.1 / std::sqrt(2.0) / 0.4, 1e-9);
+  // The experiment in the run's units, for the plot.
+  std::ifstream data(dir / "experiment_column.dat");
+  std::string text((std::istreambuf_iterator<char>(data)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\n0 0.5 0 0.2\n1 1 0.1 0.4\n5 3 0.5 1.2\n"), std::string::npos) << text;
+}
+
+// A bad data file stops the function object before it writes anything, naming file and line.
+TEST(WaveFront, BadExperimentFileIsOneLineNamingTheLine) {
+  ScratchCase c;
+  fs::create_directories(c.dir / "constant" / "experiments");
+  const fs::path file = c.dir / "constant" / "experiments" / "mm.dat";
+  std::ofstream(file) << "# T Z\n0.8 1.2\n1.2 1.5 x\n";
+  try {
+    makeFunctionObject(
+        "waveFront",
+        sph::Dictionary::parse("experiments: {mm: {lengthScale: 0.146}}\n", "waveFrontDict"),
+        {c.dir, "waveFront", 6});
+    ADD_FAILURE() << "no error";
+  } catch (const sph::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file.string() +
+                  ":3: expected two numbers 'T Z' (nondimensional time and distance), got "
+                  "'1.2 1.5 x'");
+  }
+  EXPECT_FALSE(fs::exists(c.dir / "postProcessing"));
 }
 
 }  // namespace

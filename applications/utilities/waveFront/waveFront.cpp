@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
       argc, argv, "waveFront",
       "Tracks the front of the main body of water, the bore on a wet bed and the water height at "
       "gauges; writes postProcessing/waveFront/<first time>/waveFront.dat and a PNG plot against "
-      "the analytical reference (Stoker on a wet bed, Ritter on a dry one). Settings: "
-      "system/waveFrontDict.");
+      "the analytical reference (Stoker on a wet bed, Ritter on a dry one) and experimental data "
+      "(constant/experiments/<name>.dat), and error.dat, the front's error against each. "
+      "Settings: system/waveFrontDict.");
 }

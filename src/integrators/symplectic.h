@@ -1,0 +1,115 @@
+#pragma once
+// Symplectic position-Verlet scheme (Leimkuhler et al. 1996; DualSPHysics' "Symplectic"), two
+// force evaluations per step, second order and time-reversible for the inviscid part:
+//   predict to the half step with the rates at t:   x* = x^n + dt/2 (v^n + xsph^n),
+//                                                   v* = v^n + dt/2 a^n, rho* = rho^n + dt/2 D^n
+//   correct with the rates at the half step:        v^(n+1) = v^n + dt a*
+//                                                   x^(n+1) = x* + dt/2 (v^(n+1) + xsph*)
+//                                                   rho^(n+1) = rho^n (2 - eps) / (2 + eps),
+//                                                   eps = -(D* / rho*) dt
+// for fluid particles. Boundary particles integrate density the same way (never below rho0);
+// their positions and velocities are prescribed.
+#include <algorithm>
+#include <vector>
+
+#include "models/interaction.h"
+#include "models/motion.h"
+#include "particles/particleSet.h"
+
+namespace sph {
+
+template <int Dim>
+class Symplectic {
+ public:
+  static constexpr int evaluationsPerStep = 2;
+  static constexpr const char* name = "symplectic";
+
+  // Advances p from t to t + dt; ratesNow are the rates at the current state, evaluate(x, v,
+  // rho, rates) computes the rates at the half step.
+  template <typename Evaluate>
+  void advance(ParticleSet<Dim>& p, const Rates<Dim>& ratesNow, double t, double dt,
+               const BoundaryKinematics<Dim>& boundaries, Evaluate&& evaluate) {
+    const std::size_t n = p.size();
+    xp_.resize(n);
+    vp_.resize(n);
+    rhop_.resize(n);
+    if (ratesNow.xsph.empty()) {
+      predict<false>(p, ratesNow, t, 0.5 * dt, boundaries);
+    } else {
+      predict<true>(p, ratesNow, t, 0.5 * dt, boundaries);
+    }
+    evaluate(xp_, vp_, rhop_, ratesHalf_);
+    if (ratesHalf_.xsph.empty()) {
+      correct<false>(p, t, dt, boundaries);
+    } else {
+      correct<true>(p, t, dt, boundaries);
+    }
+  }
+
+ private:
+  template <bool WithXsph>
+  void predict(const ParticleSet<Dim>& p, const Rates<Dim>& rates, double t, double half,
+               const BoundaryKinematics<Dim>& boundaries) {
+    const long n = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static)
+    for (long ii = 0; ii < n; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const double rho = p.density[i] + half * rates.densityRate[i];
+      if (p.kind[i] == Kind::fluid) {
+        Vec<Dim> drift = p.velocity[i];
+        if constexpr (WithXsph) drift += rates.xsph[i];
+        xp_[i] = p.position[i] + half * drift;
+        vp_[i] = p.velocity[i] + half * rates.acceleration[i];
+        rhop_[i] = rho;
+      } else {
+        rhop_[i] = std::max(rho, boundaries.rho0);
+        prescribe(p, i, t, t + half, boundaries, xp_[i], vp_[i]);
+      }
+    }
+  }
+
+  // Each particle reads its own predicted values and writes its own state.
+  template <bool WithXsph>
+  void correct(ParticleSet<Dim>& p, double t, double dt, const BoundaryKinematics<Dim>& boundaries) {
+    const long n = static_cast<long>(p.size());
+    const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+    for (long ii = 0; ii < n; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const double eps = -ratesHalf_.densityRate[i] / rhop_[i] * dt;
+      const double rho = p.density[i] * (2.0 - eps) / (2.0 + eps);
+      if (p.kind[i] == Kind::fluid) {
+        const Vec<Dim> v = p.velocity[i] + dt * ratesHalf_.acceleration[i];
+        Vec<Dim> drift = v;
+        if constexpr (WithXsph) drift += ratesHalf_.xsph[i];
+        p.position[i] = xp_[i] + half * drift;
+        p.velocity[i] = v;
+        p.density[i] = rho;
+      } else {
+        p.density[i] = std::max(rho, boundaries.rho0);
+        Vec<Dim> x, v;
+        prescribe(p, i, t, t + dt, boundaries, x, v);
+        p.position[i] = x;
+        p.velocity[i] = v;
+      }
+    }
+  }
+
+  // A boundary particle's position and velocity at t1 from its position at t0.
+  static void prescribe(const ParticleSet<Dim>& p, std::size_t i, double t0, double t1,
+                        const BoundaryKinematics<Dim>& boundaries, Vec<Dim>& x, Vec<Dim>& v) {
+    if (const auto* motion = boundaries.motionOf(p.body[i])) {
+      x = p.position[i] + (motion->displacement(t1) - motion->displacement(t0));
+      v = motion->velocityAt(t1);
+    } else {
+      x = p.position[i];
+      v.setZero();
+    }
+  }
+
+  std::vector<Vec<Dim>> xp_, vp_;
+  std::vector<double> rhop_;
+  Rates<Dim> ratesHalf_;
+};
+
+}  // namespace sph

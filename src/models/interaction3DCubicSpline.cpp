@@ -1,0 +1,9 @@
+// The 3D cubicSpline instantiations of the interaction loop (one file per dimension and kernel,
+// so that they compile in parallel).
+#include "models/interactionRates.h"
+
+namespace sph {
+
+template RatesFunction<3> selectRatesFor<3, CubicSpline<3>>(const ModelSettings&);
+
+}  // namespace sph

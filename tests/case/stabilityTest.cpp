@@ -1,0 +1,252 @@
+// Hard cases (ctest label "stability", not in the default suite: several minutes): each asserts
+// a physical bound, or, where the scheme may legitimately fail, that the failure is detected
+// and reported (exit code 2 with a diagnosis), never a crash or silent garbage.
+#include <cmath>
+#include <map>
+
+#include "caseRunner.h"
+#include "postProcess/probes.h"
+#include "postProcess/sphInterpolation.h"
+
+namespace sph::test {
+
+namespace {
+
+constexpr double g = 9.81;
+
+struct FluidSummary {
+  long count = 0;
+  double kinetic = 0.0;  // J per metre of width
+  double maxSpeed = 0.0;
+  double minDensity = 1e300, maxDensity = 0.0;
+};
+
+FluidSummary summarise(const io::ParticleFileData& p) {
+  FluidSummary s;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != 0) continue;
+    const auto& v = p.velocity[i];
+    const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    ++s.count;
+    s.kinetic += 0.5 * p.mass[i] * v2;
+    s.maxSpeed = std::max(s.maxSpeed, std::sqrt(v2));
+    s.minDensity = std::min(s.minDensity, p.density[i]);
+    s.maxDensity = std::max(s.maxDensity, p.density[i]);
+  }
+  return s;
+}
+
+// The top of the water in each dx-wide column: z of the highest fluid particle.
+std::map<long, double> topParticleByColumn(const io::ParticleFileData& p) {
+  std::map<long, double> top;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != 0) continue;
+    const long column = std::lround(p.position[i][0] / p.dx);
+    auto [it, fresh] = top.emplace(column, p.position[i][2]);
+    if (!fresh) it->second = std::max(it->second, p.position[i][2]);
+  }
+  return top;
+}
+
+double largestDeviationFromMean(const std::vector<double>& values) {
+  double mean = 0.0;
+  for (double v : values) mean += v;
+  mean /= static_cast<double>(values.size());
+  double worst = 0.0;
+  for (double v : values) worst = std::max(worst, std::abs(v - mean));
+  return worst;
+}
+
+// The exit of a run that may break down: 0, or 2 with the diagnosis; never anything else.
+void expectSoundOrDiagnosed(const RunResult& r) {
+  ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 2) << "exit " << r.exitCode << ": " << r.errors;
+  if (r.exitCode == 2) {
+    EXPECT_NE(r.errors.find("numerical breakdown at t = "), std::string::npos) << r.errors;
+    EXPECT_NE(r.errors.find("likely cause: "), std::string::npos) << r.errors;
+    EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
+  }
+}
+
+}  // namespace
+
+// The tank at rest for 10 s: no particle leaves, the spurious motion stays small and the free
+// surface flat. Bounds: an rms speed of 1% of sqrt(g H) is a kinetic energy of 5e-5 M g H, a
+// ten-thousandth of the water's potential energy M g H / 2 above the bed; the free surface (the
+// SPH water level, where the fluid indicator falls below 1/2, as the probes utility's gauges
+// read it, every 0.025 m across the tank) within dx/2 of its mean at every written time, and
+// its mean within dx/2 of where it started (half a spacing is the smallest disturbance of a
+// particle surface that one can see). The highest particle of each column is printed too: the
+// lattice rearranges under the surface, so single columns lose a particle from the top.
+TEST(Stability, StillWaterTenSeconds) {
+  Case c("stillWater", "stability_stillWater");
+  c.runUntil(10.0, 0.5);
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const FluidSummary start = summarise(c.particles("0"));
+  const RunResult r = c.run("sphFoam");
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  const double H = 0.3, M = 1000.0 * 0.6 * H, dx = 0.01;
+  const postProcess::SphInterpolation kernel = postProcess::readInterpolation(c.dir());
+  std::vector<std::array<double, 2>> gauges;
+  for (int k = 2; k <= 22; ++k) gauges.push_back({0.025 * k, 0.0});
+  const auto meanLevel = [&](const io::ParticleFileData& p, double* worst) {
+    const std::vector<double> levels = postProcess::waterLevels(p, gauges, kernel, dx / 20);
+    if (worst) *worst = largestDeviationFromMean(levels);
+    double mean = 0.0;
+    for (double l : levels) mean += l;
+    return mean / static_cast<double>(levels.size());
+  };
+  const double startLevel = meanLevel(c.particles("0"), nullptr);
+  double worstKinetic = 0.0, worstSurface = 0.0, worstTopParticle = 0.0, worstDrift = 0.0;
+  for (const auto& t : c.times()) {
+    if (t.value < 0.5) continue;  // the settling of the hydrostatic start
+    const io::ParticleFileData p = c.particles(t.name);
+    const FluidSummary s = summarise(p);
+    EXPECT_EQ(s.count, start.count) << t.name;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != 0) continue;
+      EXPECT_GT(p.position[i][0], 0.0);
+      EXPECT_LT(p.position[i][0], 0.6);
+      EXPECT_GT(p.position[i][2], 0.0);
+    }
+    worstKinetic = std::max(worstKinetic, s.kinetic);
+    double surface = 0.0;
+    worstDrift = std::max(worstDrift, std::abs(meanLevel(p, &surface) - startLevel));
+    worstSurface = std::max(worstSurface, surface);
+    std::vector<double> tops;
+    for (const auto& [column, z] : topParticleByColumn(p)) tops.push_back(z);
+    worstTopParticle = std::max(worstTopParticle, largestDeviationFromMean(tops));
+  }
+  std::cout << "still water over 10 s: worst kinetic energy " << worstKinetic << " J/m ("
+            << worstKinetic / (M * g * H) << " M g H); SPH surface within " << worstSurface / dx
+            << " dx of its mean, mean level moved " << worstDrift / dx
+            << " dx; highest particle per column within " << worstTopParticle / dx << " dx\n";
+  EXPECT_LT(worstKinetic, 5e-5 * M * g * H);
+  EXPECT_LE(worstSurface, 0.5 * dx);
+  EXPECT_LE(worstDrift, 0.5 * dx);
+}
+
+// Without artificial viscosity the source study's run goes unstable; with Fourtakas density
+// diffusion it must stay bounded to 1.5 s (density within 2% of rho0, the bore moving), and
+// without any dissipation it must either stay sound or stop with a diagnosis.
+TEST(Stability, WetDamBreakWithoutArtificialViscosityButDensityDiffusion) {
+  Case c("wetDamBreak", "stability_noViscosityDiffusion");
+  c.runUntil(1.5, 0.1);
+  c.set("system/controlDict", "functions", "{}");
+  c.set("system/sphSchemes", "viscosity.model", "none");
+  c.set("system/sphSchemes", "densityDiffusion.model", "fourtakas");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  const FluidSummary s = summarise(c.particles("1.5"));
+  std::cout << "no viscosity, Fourtakas: density [" << s.minDensity << ", " << s.maxDensity
+            << "] at 1.5 s, bore at 0.3 s " << c.front("0.3").bore << " m\n";
+  EXPECT_GT(s.minDensity, 980.0);
+  EXPECT_LT(s.maxDensity, 1020.0);
+  EXPECT_GT(c.front("0.3").bore, 0.55);
+  EXPECT_LT(c.front("0.3").bore, 0.85);
+}
+
+TEST(Stability, WetDamBreakWithoutAnyDissipationIsSoundOrDiagnosed) {
+  Case c("wetDamBreak", "stability_noDissipation");
+  c.runUntil(1.5, 0.1);
+  c.set("system/controlDict", "functions", "{}");
+  c.set("system/sphSchemes", "viscosity.model", "none");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  expectSoundOrDiagnosed(r);
+  std::cout << "no viscosity, no diffusion: exit " << r.exitCode << " " << r.errors << "\n";
+  if (r.exitCode == 2) {
+    EXPECT_NE(r.errors.find("no artificial viscosity and no density diffusion"), std::string::npos);
+  } else {
+    const FluidSummary s = summarise(c.particles("1.5"));
+    EXPECT_GT(s.minDensity, 700.0);
+  }
+}
+
+// The gate at 2.0 m/s (the study's fastest): runs to 1.5 s with the bore ahead of the 1.5 m/s
+// gate's and the density bounded.
+TEST(Stability, FastGate) {
+  Case c("wetDamBreak", "stability_gate2");
+  c.runUntil(1.5, 0.1);
+  c.set("system/controlDict", "functions", "{}");
+  c.set("constant/motionProperties", "gate.velocity", "[0, 0, 2.0]");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  const FluidSummary s = summarise(c.particles("1.5"));
+  EXPECT_GT(s.minDensity, 0.97 * 1000.0);
+  EXPECT_LT(s.maxDensity, 1.05 * 1000.0);
+  const double bore = c.front("0.6").bore;
+  std::cout << "gate 2.0 m/s: bore at 0.6 s " << bore << " m\n";
+  // Stoker's bore speed 1.19 m/s from x = 0.38 m: 1.09 m at 0.6 s; the SPH bore lags it
+  // during the opening (0.08 s for the gate to clear the water at 2 m/s).
+  EXPECT_GT(bore, 0.9);
+  EXPECT_LT(bore, 1.2);
+}
+
+// A gate that never moves holds the reservoir: nothing may flow. The water on both sides
+// stays at rest: rms speed below 1% of sqrt(g H), as for the still tank.
+TEST(Stability, GateThatDoesNotMove) {
+  Case c("wetDamBreak", "stability_gateStill");
+  c.runUntil(1.0, 0.25);
+  c.set("system/controlDict", "functions", "{}");
+  c.set("constant/motionProperties", "gate.velocity", "[0, 0, 0]");
+  c.replace("constant/motionProperties", "endDisplacement: 0.25", "endTime: 1.0");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  const io::ParticleFileData start = c.particles("0"), end = c.particles("1");
+  const FluidSummary s = summarise(end);
+  const double rms = std::sqrt(2.0 * s.kinetic / (static_cast<double>(s.count) * 1000.0 * 0.005 *
+                                                  0.005));
+  std::cout << "gate at rest: rms speed " << rms << " m/s, max " << s.maxSpeed << " m/s\n";
+  EXPECT_LT(rms, 0.01 * std::sqrt(g * 0.15));
+  // No water passes the gate: every fluid particle stays on the side it started on.
+  std::map<std::int64_t, bool> upstream;
+  for (std::size_t i = 0; i < start.size(); ++i)
+    if (start.kind[i] == 0) upstream[start.id[i]] = start.position[i][0] < 0.38;
+  for (std::size_t i = 0; i < end.size(); ++i)
+    if (end.kind[i] == 0) EXPECT_EQ(end.position[i][0] < 0.38, upstream[end.id[i]]) << end.id[i];
+}
+
+// A wet layer only two particles thick (dx = 0.009 m for 0.018 m): coarse, but it must run to
+// 1 s sound, or stop with a diagnosis.
+TEST(Stability, TwoParticleWetLayer) {
+  Case c("wetDamBreak", "stability_thinLayer");
+  c.runUntil(1.0, 0.1);
+  c.set("system/controlDict", "functions", "{}");
+  c.set("system/preProcessDict", "dx", "0.009");
+  const RunResult pre = c.run("preProcess");
+  ASSERT_EQ(pre.exitCode, 0) << pre.errors;
+  const RunResult r = c.run("sphFoam");
+  expectSoundOrDiagnosed(r);
+  std::cout << "two-particle layer: exit " << r.exitCode << " " << r.errors << "\n";
+  if (r.exitCode == 0) {
+    const FluidSummary s = summarise(c.particles("1"));
+    EXPECT_GT(s.minDensity, 0.97 * 1000.0);
+    EXPECT_LT(s.maxDensity, 1.05 * 1000.0);
+    const double bore = c.front("0.6").bore;
+    std::cout << "two-particle layer: bore at 0.6 s " << bore << " m\n";
+    EXPECT_GT(bore, 0.7);
+    EXPECT_LT(bore, 1.2);
+  }
+}
+
+// Double the CFL number (0.4, the largest allowed): stable, or detected as unstable.
+TEST(Stability, DoubleCflNumber) {
+  Case c("wetDamBreak", "stability_cfl04");
+  c.runUntil(1.5, 0.1);
+  c.set("system/controlDict", "functions", "{}");
+  c.set("system/controlDict", "cflNumber", "0.4");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  expectSoundOrDiagnosed(r);
+  std::cout << "cflNumber 0.4: exit " << r.exitCode << " " << r.errors << "\n";
+  if (r.exitCode == 0) {
+    const FluidSummary s = summarise(c.particles("1.5"));
+    EXPECT_GT(s.minDensity, 0.97 * 1000.0);
+    EXPECT_LT(s.maxDensity, 1.05 * 1000.0);
+  }
+}
+
+}  // namespace sph::test

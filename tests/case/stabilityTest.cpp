@@ -3,6 +3,7 @@
 // and reported (exit code 2 with a diagnosis), never a crash or silent garbage.
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "caseRunner.h"
 #include "postProcess/probes.h"
@@ -158,8 +159,26 @@ TEST(Stability, WetDamBreakWithoutAnyDissipationIsSoundOrDiagnosed) {
   if (r.exitCode == 2) {
     EXPECT_NE(r.errors.find("no artificial viscosity and no density diffusion"), std::string::npos);
   } else {
-    const FluidSummary s = summarise(c.particles("1.5"));
-    EXPECT_GT(s.minDensity, 700.0);
+    // A run that goes on must not be garbage: the water may lose energy, never gain it beyond
+    // 1% of its initial mechanical energy (energy.dat's dissipated column, which accounts for
+    // the gate's work). Measured: -7.9 J/m of 46.8 J/m by 1.5 s (17% gained, from t = 0.4 s
+    // on), so this fails today: sphFoam does not yet stop a run whose energy grows.
+    std::istringstream file(
+        readText(c.dir() / "postProcessing" / "energy" / "0" / "energy.dat"));
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(file, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream row(line);
+      rows.emplace_back();
+      for (double v; row >> v;) rows.back().push_back(v);
+    }
+    ASSERT_GE(rows.size(), 2u);
+    ASSERT_EQ(rows.back().size(), 10u);
+    const std::vector<double>& columns = rows.back();
+    const double initial = rows.front()[6], dissipated = columns[9];  // mechanical, dissipated
+    std::cout << "no viscosity, no diffusion: dissipated " << dissipated << " J/m at "
+              << columns[0] << " s\n";
+    EXPECT_GT(dissipated, -0.01 * initial) << "the run gained energy without a diagnosis";
   }
 }
 
@@ -205,8 +224,11 @@ TEST(Stability, GateThatDoesNotMove) {
   std::map<std::int64_t, bool> upstream;
   for (std::size_t i = 0; i < start.size(); ++i)
     if (start.kind[i] == 0) upstream[start.id[i]] = start.position[i][0] < 0.38;
-  for (std::size_t i = 0; i < end.size(); ++i)
-    if (end.kind[i] == 0) EXPECT_EQ(end.position[i][0] < 0.38, upstream[end.id[i]]) << end.id[i];
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    if (end.kind[i] == 0) {
+      EXPECT_EQ(end.position[i][0] < 0.38, upstream[end.id[i]]) << end.id[i];
+    }
+  }
 }
 
 // A wet layer only two particles thick (dx = 0.009 m for 0.018 m): coarse, but it must run to
@@ -247,6 +269,43 @@ TEST(Stability, DoubleCflNumber) {
     EXPECT_GT(s.minDensity, 0.97 * 1000.0);
     EXPECT_LT(s.maxDensity, 1.05 * 1000.0);
   }
+}
+
+// The dry column's impact on the far wall and the sloshing after it, to 3 s (dx = 0.01 m): the
+// run stays sound and the pressure peak finite and of the physical order. Measured impact
+// pressures of such dam breaks reach 1 to 5 rho0 g H on the wall (Zhou et al. 1999, Lobovsky
+// et al. 2014, H the column height); 20 rho0 g H rules out a blow-up without asking SPH for a
+// converged peak. By 3 s the water has settled: kinetic energy below 5% of the potential
+// energy the column released.
+TEST(Stability, DryDamBreakImpactToThreeSeconds) {
+  Case c("dryDamBreak", "stability_dryImpact");
+  c.runUntil(3.0, 0.01);
+  c.set("system/preProcessDict", "dx", "0.01");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const RunResult r = c.run("sphFoam");
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  const double H = 0.29, wall = 0.584;
+  double peak = 0.0, peakTime = 0.0;
+  for (const auto& t : c.times()) {
+    const io::ParticleFileData p = c.particles(t.name);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != 0 || p.position[i][0] < wall - 3 * p.dx) continue;
+      ASSERT_TRUE(std::isfinite(p.pressure[i]));
+      if (p.pressure[i] > peak) {
+        peak = p.pressure[i];
+        peakTime = t.value;
+      }
+    }
+  }
+  const FluidSummary end = summarise(c.particles("3"));
+  // The column a x H settles into a layer H a / (4 a) deep: its centre falls from H/2 to H/8.
+  const double released = 1000.0 * 0.146 * H * g * (H / 2.0 - H / 8.0);
+  std::cout << "dry dam break impact: peak fluid pressure at the far wall " << peak << " Pa ("
+            << peak / (1000.0 * g * H) << " rho0 g H) at t = " << peakTime
+            << " s; kinetic energy at 3 s " << end.kinetic << " J/m\n";
+  EXPECT_GT(peak, 1000.0 * g * 0.05) << "the water never reached the far wall";
+  EXPECT_LT(peak, 20.0 * 1000.0 * g * H);
+  EXPECT_LT(end.kinetic, 0.05 * released);
 }
 
 }  // namespace sph::test

@@ -163,7 +163,7 @@ class TimeLoop {
     }
     log::info("Starting time loop at t = {} (step {})\n", sim_->time(), sim_->stepIndex());
     in_.functions.executeStart(in_.start, sim_->stepIndex());
-    openEnergyFile();
+    startEnergyBookkeeping();
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -329,18 +329,26 @@ class TimeLoop {
     return t;
   }
 
-  // Mass and energy bookkeeping (postProcessing/energy/<first time>/energy.dat): opened at the
-  // start with the row of the start state, unless a restart finds it there already.
-  void openEnergyFile() {
+  // Mass and energy bookkeeping (postProcessing/energy/<first time>/energy.dat): the start
+  // state's row, and the reference of the dissipated column (restored on restart).
+  void startEnergyBookkeeping() {
     const FluidEnergy start = fluidEnergy(sim_->particles());
     initialEnergy_ = in_.startTime.initialEnergy.value_or(start.mechanical());
-    const std::string first = io::listTimeDirectories(in_.caseDir).front().name;
-    energyFile_.emplace(in_.caseDir / "postProcessing" / "energy" / first / "energy.dat", Dim,
-                        sim_->time());
     startEnergy_ = energyRecord(
         start, timeState(sim_->time(), sim_->stepIndex(), sim_->boundaryWork()));
     lastEnergy_ = startEnergy_;
-    if (!energyFile_->hasStartRow()) energyFile_->append(startEnergy_);
+  }
+
+  // The file, opened (with the start row, unless a restart finds it there) when this run writes
+  // its first time: a run stopped as bad input at its first step leaves it as it was.
+  EnergyFile& energyFile() {
+    if (!energyFile_) {
+      const std::string first = io::listTimeDirectories(in_.caseDir).front().name;
+      energyFile_.emplace(in_.caseDir / "postProcessing" / "energy" / first / "energy.dat", Dim,
+                          startEnergy_.time);
+      if (!energyFile_->hasStartRow()) energyFile_->append(startEnergy_);
+    }
+    return *energyFile_;
   }
 
   FluidEnergy fluidEnergy(const ParticleSet<Dim>& particles) const {
@@ -412,7 +420,7 @@ class TimeLoop {
   void fillAndWrite(const ParticleSet<Dim>& particles, const TimeState& time) {
     // The energy row first: a time directory on disk always has its row.
     lastEnergy_ = energyRecord(fluidEnergy(particles), time);
-    if (energyFile_) energyFile_->append(lastEnergy_);
+    energyFile().append(lastEnergy_);
     fillState(particles, time.value);
     // A name already taken by another time of this run (too few digits for the step) gets
     // more digits rather than overwriting it, as OpenFOAM does.

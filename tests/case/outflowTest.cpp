@@ -151,6 +151,7 @@ TEST(TimeStepFloor, StartBelowTheFloorIsBadInput) {
   EXPECT_NE(r.errors.find("the start state is not sound: the stable time step"), std::string::npos)
       << r.errors;
   EXPECT_EQ(c.times().size(), 1u);
+  EXPECT_FALSE(fs::exists(c.dir() / "postProcessing" / "energy"));
 }
 
 }  // namespace sph::test

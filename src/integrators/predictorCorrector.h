@@ -80,13 +80,7 @@ class PredictorCorrector {
       } else {
         const double rho = extrapolate ? 2.0 * rhoHalf - p.density[i] : rhoHalf;
         rhoOut[i] = std::max(rho, boundaries.rho0);
-        if (const auto* motion = boundaries.motionOf(p.body[i])) {
-          xOut[i] = p.position[i] + (motion->displacement(t1) - motion->displacement(t0));
-          vOut[i] = motion->velocityAt(t1);
-        } else {
-          xOut[i] = p.position[i];
-          vOut[i].setZero();
-        }
+        boundaries.prescribe(p.body[i], p.position[i], t0, t1, xOut[i], vOut[i]);
       }
     }
   }

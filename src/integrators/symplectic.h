@@ -63,7 +63,7 @@ class Symplectic {
         rhop_[i] = rho;
       } else {
         rhop_[i] = std::max(rho, boundaries.rho0);
-        prescribe(p, i, t, t + half, boundaries, xp_[i], vp_[i]);
+        boundaries.prescribe(p.body[i], p.position[i], t, t + half, xp_[i], vp_[i]);
       }
     }
   }
@@ -87,23 +87,11 @@ class Symplectic {
         p.density[i] = rho;
       } else {
         p.density[i] = std::max(rho, boundaries.rho0);
-        Vec<Dim> x, v;
-        prescribe(p, i, t, t + dt, boundaries, x, v);
+        Vec<Dim> x, v;  // x is read while computing: not written in place
+        boundaries.prescribe(p.body[i], p.position[i], t, t + dt, x, v);
         p.position[i] = x;
         p.velocity[i] = v;
       }
-    }
-  }
-
-  // A boundary particle's position and velocity at t1 from its position at t0.
-  static void prescribe(const ParticleSet<Dim>& p, std::size_t i, double t0, double t1,
-                        const BoundaryKinematics<Dim>& boundaries, Vec<Dim>& x, Vec<Dim>& v) {
-    if (const auto* motion = boundaries.motionOf(p.body[i])) {
-      x = p.position[i] + (motion->displacement(t1) - motion->displacement(t0));
-      v = motion->velocityAt(t1);
-    } else {
-      x = p.position[i];
-      v.setZero();
     }
   }
 

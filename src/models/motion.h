@@ -99,6 +99,19 @@ struct BoundaryKinematics {
                ? &*motions[body]
                : nullptr;
   }
+
+  // A boundary particle of `body` at x at time t0: its position and velocity at t1 (the
+  // displacement is taken exactly from the motion, so no round-off accumulates).
+  void prescribe(std::int32_t body, const Vec<Dim>& x, double t0, double t1, Vec<Dim>& xOut,
+                 Vec<Dim>& vOut) const {
+    if (const auto* motion = motionOf(body)) {
+      xOut = x + (motion->displacement(t1) - motion->displacement(t0));
+      vOut = motion->velocityAt(t1);
+    } else {
+      xOut = x;
+      vOut.setZero();
+    }
+  }
 };
 
 }  // namespace sph

@@ -58,6 +58,20 @@ double largestDeviationFromMean(const std::vector<double>& values) {
   return worst;
 }
 
+// A copy of the wet-bed tutorial that runs to endTime without its function objects.
+Case wetBed(const std::string& name, double endTime, double writeInterval) {
+  Case c("wetDamBreak", name);
+  c.runUntil(endTime, writeInterval);
+  c.set("system/controlDict", "functions", "{}");
+  return c;
+}
+
+// Fluid density within [lo, hi] times rho0 = 1000 kg/m^3.
+void expectDensityWithin(const FluidSummary& s, double lo, double hi) {
+  EXPECT_GT(s.minDensity, lo * 1000.0);
+  EXPECT_LT(s.maxDensity, hi * 1000.0);
+}
+
 // The exit of a run that may break down: 0, or 2 with the diagnosis; never anything else.
 void expectSoundOrDiagnosed(const RunResult& r) {
   ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 2) << "exit " << r.exitCode << ": " << r.errors;
@@ -130,9 +144,7 @@ TEST(Stability, StillWaterTenSeconds) {
 // diffusion it must stay bounded to 1.5 s (density within 2% of rho0, the bore moving), and
 // without any dissipation it must either stay sound or stop with a diagnosis.
 TEST(Stability, WetDamBreakWithoutArtificialViscosityButDensityDiffusion) {
-  Case c("wetDamBreak", "stability_noViscosityDiffusion");
-  c.runUntil(1.5, 0.1);
-  c.set("system/controlDict", "functions", "{}");
+  Case c = wetBed("stability_noViscosityDiffusion", 1.5, 0.1);
   c.set("system/sphSchemes", "viscosity.model", "none");
   c.set("system/sphSchemes", "densityDiffusion.model", "fourtakas");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
@@ -141,16 +153,13 @@ TEST(Stability, WetDamBreakWithoutArtificialViscosityButDensityDiffusion) {
   const FluidSummary s = summarise(c.particles("1.5"));
   std::cout << "no viscosity, Fourtakas: density [" << s.minDensity << ", " << s.maxDensity
             << "] at 1.5 s, bore at 0.3 s " << c.front("0.3").bore << " m\n";
-  EXPECT_GT(s.minDensity, 980.0);
-  EXPECT_LT(s.maxDensity, 1020.0);
+  expectDensityWithin(s, 0.98, 1.02);
   EXPECT_GT(c.front("0.3").bore, 0.55);
   EXPECT_LT(c.front("0.3").bore, 0.85);
 }
 
 TEST(Stability, WetDamBreakWithoutAnyDissipationIsSoundOrDiagnosed) {
-  Case c("wetDamBreak", "stability_noDissipation");
-  c.runUntil(1.5, 0.1);
-  c.set("system/controlDict", "functions", "{}");
+  Case c = wetBed("stability_noDissipation", 1.5, 0.1);
   c.set("system/sphSchemes", "viscosity.model", "none");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult r = c.run("sphFoam");
@@ -185,16 +194,13 @@ TEST(Stability, WetDamBreakWithoutAnyDissipationIsSoundOrDiagnosed) {
 // The gate at 2.0 m/s (the study's fastest): runs to 1.5 s with the bore ahead of the 1.5 m/s
 // gate's and the density bounded.
 TEST(Stability, FastGate) {
-  Case c("wetDamBreak", "stability_gate2");
-  c.runUntil(1.5, 0.1);
-  c.set("system/controlDict", "functions", "{}");
+  Case c = wetBed("stability_gate2", 1.5, 0.1);
   c.set("constant/motionProperties", "gate.velocity", "[0, 0, 2.0]");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult r = c.run("sphFoam");
   ASSERT_EQ(r.exitCode, 0) << r.errors;
   const FluidSummary s = summarise(c.particles("1.5"));
-  EXPECT_GT(s.minDensity, 0.97 * 1000.0);
-  EXPECT_LT(s.maxDensity, 1.05 * 1000.0);
+  expectDensityWithin(s, 0.97, 1.05);
   const double bore = c.front("0.6").bore;
   std::cout << "gate 2.0 m/s: bore at 0.6 s " << bore << " m\n";
   // Stoker's bore speed 1.19 m/s from x = 0.38 m: 1.09 m at 0.6 s; the SPH bore lags it
@@ -206,9 +212,7 @@ TEST(Stability, FastGate) {
 // A gate that never moves holds the reservoir: nothing may flow. The water on both sides
 // stays at rest: rms speed below 1% of sqrt(g H), as for the still tank.
 TEST(Stability, GateThatDoesNotMove) {
-  Case c("wetDamBreak", "stability_gateStill");
-  c.runUntil(1.0, 0.25);
-  c.set("system/controlDict", "functions", "{}");
+  Case c = wetBed("stability_gateStill", 1.0, 0.25);
   c.set("constant/motionProperties", "gate.velocity", "[0, 0, 0]");
   c.replace("constant/motionProperties", "endDisplacement: 0.25", "endTime: 1.0");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
@@ -234,9 +238,7 @@ TEST(Stability, GateThatDoesNotMove) {
 // A wet layer only two particles thick (dx = 0.009 m for 0.018 m): coarse, but it must run to
 // 1 s sound, or stop with a diagnosis.
 TEST(Stability, TwoParticleWetLayer) {
-  Case c("wetDamBreak", "stability_thinLayer");
-  c.runUntil(1.0, 0.1);
-  c.set("system/controlDict", "functions", "{}");
+  Case c = wetBed("stability_thinLayer", 1.0, 0.1);
   c.set("system/preProcessDict", "dx", "0.009");
   const RunResult pre = c.run("preProcess");
   ASSERT_EQ(pre.exitCode, 0) << pre.errors;
@@ -245,8 +247,7 @@ TEST(Stability, TwoParticleWetLayer) {
   std::cout << "two-particle layer: exit " << r.exitCode << " " << r.errors << "\n";
   if (r.exitCode == 0) {
     const FluidSummary s = summarise(c.particles("1"));
-    EXPECT_GT(s.minDensity, 0.97 * 1000.0);
-    EXPECT_LT(s.maxDensity, 1.05 * 1000.0);
+    expectDensityWithin(s, 0.97, 1.05);
     const double bore = c.front("0.6").bore;
     std::cout << "two-particle layer: bore at 0.6 s " << bore << " m\n";
     EXPECT_GT(bore, 0.7);
@@ -256,9 +257,7 @@ TEST(Stability, TwoParticleWetLayer) {
 
 // Double the CFL number (0.4, the largest allowed): stable, or detected as unstable.
 TEST(Stability, DoubleCflNumber) {
-  Case c("wetDamBreak", "stability_cfl04");
-  c.runUntil(1.5, 0.1);
-  c.set("system/controlDict", "functions", "{}");
+  Case c = wetBed("stability_cfl04", 1.5, 0.1);
   c.set("system/controlDict", "cflNumber", "0.4");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult r = c.run("sphFoam");
@@ -266,8 +265,7 @@ TEST(Stability, DoubleCflNumber) {
   std::cout << "cflNumber 0.4: exit " << r.exitCode << " " << r.errors << "\n";
   if (r.exitCode == 0) {
     const FluidSummary s = summarise(c.particles("1.5"));
-    EXPECT_GT(s.minDensity, 0.97 * 1000.0);
-    EXPECT_LT(s.maxDensity, 1.05 * 1000.0);
+    expectDensityWithin(s, 0.97, 1.05);
   }
 }
 

@@ -16,6 +16,7 @@ function(sph_unit_test name source)
 endfunction()
 
 sph_unit_test(dictionaryTest unit/dictionaryTest.cpp LIBS sphCore)
+sph_unit_test(selectionTableTest unit/selectionTableTest.cpp LIBS sphCore)
 sph_unit_test(particleFileTest unit/particleFileTest.cpp LIBS sphIo)
 sph_unit_test(kernelTest unit/kernelTest.cpp LIBS sphKernels)
 sph_unit_test(modelsTest unit/modelsTest.cpp LIBS sphModels)

@@ -1,9 +1,10 @@
 #!/bin/sh
 # Fingerprints of what the solver writes and of the work it does, to show that a change of
 # structure changes no result (doc/architecture.md, "Changing the structure"):
-#   - the md5 of every particles.vtp written by the case tests named below (each tutorial's own
-#     Allrun, shortened; moving bodies, outflow, periodic, restart and the case tests), which
-#     are the same at any thread count (tests/case/variantsTest.cpp asserts it);
+#   - the md5 of every particles.vtp and every postProcessing table (.dat) written by the case
+#     tests named below (each tutorial's own Allrun, shortened; moving bodies, outflow,
+#     periodic, restart and the case tests), which are the same at any thread count
+#     (tests/case/variantsTest.cpp asserts it);
 #   - the instructions that sphBench's quick wet-bed and 3D rows execute on 1 thread, counted
 #     by valgrind (callgrind), both processes of each row added up.
 # Run it at two commits and compare the files with diff:
@@ -18,7 +19,9 @@ rm -rf "$build/testRuns"
 (cd "$build" && ctest -R "$tests" -LE 'validation|stability|evidence' -j 1 --output-on-failure \
     > "$out/ctest.log" 2>&1) || { echo "fingerprint: ctest failed, see $out/ctest.log" >&2; exit 1; }
 (cd "$build/testRuns" && find . -name particles.vtp | LC_ALL=C sort | xargs md5sum) > "$out/particles.md5"
-echo "$(wc -l < "$out/particles.md5") particles.vtp files fingerprinted"
+(cd "$build/testRuns" && find . -path '*postProcessing*' -name '*.dat' | LC_ALL=C sort | xargs md5sum) \
+    > "$out/tables.md5"
+echo "$(wc -l < "$out/particles.md5") particles.vtp files and $(wc -l < "$out/tables.md5") tables fingerprinted"
 
 : > "$out/instructions.csv"
 for row in "wetBed dx=0.005" "block3D dx=0.02"; do

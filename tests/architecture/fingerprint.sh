@@ -16,6 +16,10 @@ out=$(cd "$out" && pwd)
 # The tests the issue names (doc/architecture.md): every tutorial's own Allrun, shortened
 # (Tutorials), the moving bodies (MovingBodies, Motions, MeshBody), outflow, periodic and
 # shaped-bed cases. The tables leave out sphStudy's, which hold wall times.
+# One thread per run, waiting passively: the results are the same at any thread count, and on
+# a machine busy with other work spinning threads make the runs many times slower.
+SPHFOAM_TEST_THREADS=1 OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
+export SPHFOAM_TEST_THREADS OMP_NUM_THREADS OMP_WAIT_POLICY
 rm -rf "$build/testRuns"
 (cd "$build" && ctest -R '^(Tutorials|MovingBodies|Motions|MeshBody|Outflow|Periodic|ShapesCase)[./]' \
     -LE 'validation|stability|evidence' -j 1 --output-on-failure > "$out/ctest.log" 2>&1) ||

@@ -35,7 +35,7 @@ for row in "wetBed dx=0.005" "block3D dx=0.02"; do
     mkdir -p "$out/callgrind"
     OMP_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$out/callgrind/out.%p" \
         "$build/bin/sphBench" --quick -only "$row" -output "$out/callgrind/bench" > /dev/null 2>&1
-    cat "$out"/callgrind/out.* | awk -v r="$row" '/^summary:/ { n += $2 } END { print r "," n }' \
+    cat "$out"/callgrind/out.* | awk -v r="$row" '/^summary:/ { n += $2 } END { printf "%s,%.0f\n", r, n }' \
         >> "$out/instructions.csv"
 done
 rm -rf "$out/callgrind"

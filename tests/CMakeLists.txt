@@ -45,15 +45,24 @@ sph_unit_test(shapesTest unit/shapesTest.cpp
 # "validationFast" for the ones that take a minute or two and hold, which CI runs. bin/sphFoamTest
 # leaves the last three out unless asked: `bin/sphFoamTest -L stability`, `-L validation` (both
 # validation labels), `-L validationFast`).
+# A validation's test lives in its home, validation/<case>/ (VALIDATION <case>), beside its
+# reference, its script and its results (doc/architecture.md, "validation/").
 function(sph_case_test name source)
-  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT;VALIDATION" "" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL case)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 1800)
   endif()
-  add_executable(${name} case/${source})
+  set(file ${CMAKE_CURRENT_SOURCE_DIR}/case/${source})
+  if(ARG_VALIDATION)
+    set(file ${PROJECT_SOURCE_DIR}/validation/${ARG_VALIDATION}/${source})
+  endif()
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "${file} is missing: a test named here must exist")
+  endif()
+  add_executable(${name} ${file})
   target_link_libraries(${name} PRIVATE sphPostProcess sphIo yaml-cpp fmt::fmt GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/case
     ${CMAKE_CURRENT_SOURCE_DIR}/evidence)
@@ -75,13 +84,13 @@ sph_case_test(crashTest crashTest.cpp)
 sph_case_test(outflowTest outflowTest.cpp)
 sph_case_test(movingBodiesTest movingBodiesTest.cpp)
 sph_case_test(stabilityTest stabilityTest.cpp LABEL stability)
-sph_case_test(timeStepValidationTest timeStepValidationTest.cpp LABEL validation)
+sph_case_test(timeStepValidationTest timeStepValidationTest.cpp VALIDATION wetDamBreak LABEL validation)
 sph_case_test(dryDamBreakTest dryDamBreakTest.cpp)
 sph_case_test(studyCaseTest studyCaseTest.cpp)
-sph_case_test(dryDamBreakValidationTest dryDamBreakValidationTest.cpp LABEL validationFast)
+sph_case_test(dryDamBreakValidationTest dryDamBreakValidationTest.cpp VALIDATION dryDamBreak LABEL validationFast)
 sph_case_test(poiseuille2DTest poiseuille2DTest.cpp)
 sph_case_test(shapesCaseTest shapesCaseTest.cpp)
-sph_case_test(poiseuille2DValidationTest poiseuille2DValidationTest.cpp LABEL validationFast)
+sph_case_test(poiseuille2DValidationTest poiseuille2DValidationTest.cpp VALIDATION poiseuille2D LABEL validationFast)
 sph_case_test(damBreak3DTest damBreak3DTest.cpp)
 sph_case_test(spillway2DTest spillway2DTest.cpp)
 sph_case_test(meshBodyTest meshBodyTest.cpp)
@@ -90,9 +99,9 @@ sph_case_test(meshBodyTest meshBodyTest.cpp)
 # the post-processing utilities and post-processing of a periodic case.
 sph_case_test(runControlTest runControlTest.cpp)
 add_dependencies(runControlTest sphBench)  # its -case is refused
-sph_case_test(spillway2DValidationTest spillway2DValidationTest.cpp LABEL validation)
+sph_case_test(spillway2DValidationTest spillway2DValidationTest.cpp VALIDATION spillway2D LABEL validation)
 # The full 3D tutorial: about 40 minutes on 2 quiet cores (tutorials/damBreak3D/README.md).
-sph_case_test(damBreak3DValidationTest damBreak3DValidationTest.cpp LABEL validation TIMEOUT 7200)
+sph_case_test(damBreak3DValidationTest damBreak3DValidationTest.cpp VALIDATION damBreak3D LABEL validation TIMEOUT 7200)
 
 # The benchmark's short mode: every benchmark code path runs (no timing is asserted).
 add_test(NAME sphBenchQuick COMMAND sphBench --quick --output ${CMAKE_BINARY_DIR}/testRuns/sphBenchQuick)

@@ -3,8 +3,8 @@
 
     checkEvidence.py SOURCE_DIR BUILD_DIR
 
-Documents: README.md, tutorials/*/README.md and doc/**/*.md under SOURCE_DIR. A published
-figure names its test with an HTML comment right after it (invisible in the rendered page):
+Documents: README.md, tutorials/*/README.md, doc/**/*.md and validation/**/*.md under
+SOURCE_DIR. A published figure names its test with an HTML comment right after it (invisible in the rendered page):
 
     below 0.5% <!-- bound wetDamBreak.inviscidEnergyError --> of the work
     (measured 0.22% <!-- measured wetDamBreak.inviscidEnergyError -->)
@@ -36,6 +36,7 @@ def documents(source):
     files = [source / "README.md"]
     files += sorted(source.glob("tutorials/*/README.md"))
     files += sorted(source.glob("doc/**/*.md"))
+    files += sorted(source.glob("validation/**/*.md"))
     return [f for f in files if f.is_file()]
 
 

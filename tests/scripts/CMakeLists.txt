@@ -4,7 +4,7 @@
 # stillWater tutorial to 0.05 s with the applications of BINARY_DIR/bin.
 #   ctest -L scripts        or directly: sh tests/scripts/sphListTimesTest.sh . build
 set(sph_scripts sphListTimes sphCleanCase sphCloneCase RunFunctions bashrc sphRender sphFoamTutorial
-  sphFoamInstall)
+  sphFoamInstall sphFoamValidate)
 foreach(script IN LISTS sph_scripts)
   add_test(NAME scripts.${script}
     COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/${script}Test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})

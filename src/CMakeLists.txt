@@ -1,7 +1,8 @@
 # One library per concern; dependencies point one way (doc/design.md section 2.2):
-# solver -> (models, io, postProcess, geometry) -> kernels, neighbours, particles -> core;
+# solver -> (integrators, models, motion, io, postProcess, geometry); integrators -> (models,
+# motion); models -> kernels, neighbours, particles -> core; motion -> particles;
 # study (runs the applications of a case in copies of it) -> (postProcess, io) -> core.
-foreach(concern core particles kernels neighbours models integrators io geometry postProcess solver study)
+foreach(concern core particles kernels neighbours models motion integrators io geometry postProcess solver study)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt)
     message(FATAL_ERROR "src/${concern}/CMakeLists.txt is missing")
   endif()

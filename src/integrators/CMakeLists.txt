@@ -1,2 +1,2 @@
 add_library(sphIntegrators INTERFACE)
-target_link_libraries(sphIntegrators INTERFACE sphModels)
+target_link_libraries(sphIntegrators INTERFACE sphModels sphMotion)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "models/interaction.h"
-#include "models/motion.h"
+#include "motion/motion.h"
 #include "particles/particleSet.h"
 
 namespace sph {

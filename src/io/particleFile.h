@@ -37,7 +37,7 @@ struct ParticleFileData {
   std::vector<std::int64_t> id;
   // Optional (empty: absent; preProcess writes none): where each particle sits at its body's
   // zero displacement, written by sphFoam for cases with moving bodies so that a restart places
-  // them exactly as the uninterrupted run (see models/motion.h).
+  // them exactly as the uninterrupted run (see motion/motion.h).
   std::vector<Vec3> referencePosition;
 
   std::size_t size() const { return position.size(); }

@@ -21,10 +21,10 @@
 #include "models/fluidProperties.h"
 #include "models/interaction.h"
 #include "models/modelSettings.h"
-#include "models/motion.h"
-#include "models/readMotions.h"
 #include "models/shepard.h"
 #include "models/tait.h"
+#include "motion/motion.h"
+#include "motion/readMotions.h"
 #include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
 

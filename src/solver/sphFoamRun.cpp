@@ -26,7 +26,7 @@
 #include "io/timeDirectories.h"
 #include "models/fluidProperties.h"
 #include "models/modelSettings.h"
-#include "models/motion.h"
+#include "motion/motion.h"
 #include "solver/caseState.h"
 #include "solver/energyFile.h"
 #include "solver/energyGrowth.h"

@@ -12,7 +12,7 @@ endfunction()
 
 # The controlDict readers are taken from sphSolver by source: linking the library would build
 # its time loop, the slowest part of a clean build, which no dictionary reaches.
-sph_fuzzer(dictionaryFuzz LIBS sphGeometry sphPostProcess sphModels sphCore
+sph_fuzzer(dictionaryFuzz LIBS sphGeometry sphPostProcess sphModels sphMotion sphCore
   SOURCES ${PROJECT_SOURCE_DIR}/src/solver/runControl.cpp
           ${PROJECT_SOURCE_DIR}/src/solver/functionObjectList.cpp)
 sph_fuzzer(particleFileFuzz LIBS sphIo)

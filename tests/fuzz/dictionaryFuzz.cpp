@@ -19,7 +19,7 @@
 #include "io/particleFile.h"
 #include "models/fluidProperties.h"
 #include "models/modelSettings.h"
-#include "models/readMotions.h"
+#include "motion/readMotions.h"
 #include "postProcess/functionObject.h"
 #include "solver/functionObjectList.h"
 #include "solver/runControl.h"

@@ -18,7 +18,7 @@
 
 #include "core/dictionary.h"
 #include "io/particleConversion.h"
-#include "models/readMotions.h"
+#include "motion/readMotions.h"
 #include "solver/simulation.h"
 #include "testSupport.h"
 

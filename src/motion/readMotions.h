@@ -37,8 +37,8 @@
 #include "core/dictionaryVector.h"
 #include "core/errors.h"
 #include "core/log.h"
-#include "models/motion.h"
-#include "models/motionTableFile.h"
+#include "motion/motion.h"
+#include "motion/motionTableFile.h"
 
 namespace sph {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/vector.h"
-#include "models/rigidPose.h"
+#include "motion/rigidPose.h"
 
 namespace sph {
 

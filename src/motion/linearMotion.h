@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "core/vector.h"
-#include "models/rigidPose.h"
+#include "motion/rigidPose.h"
 
 namespace sph {
 

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/vector.h"
-#include "models/rigidPose.h"
+#include "motion/rigidPose.h"
 
 namespace sph {
 

@@ -1,4 +1,4 @@
-#include "models/motionTableFile.h"
+#include "motion/motionTableFile.h"
 
 #include <algorithm>
 #include <charconv>

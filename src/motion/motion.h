@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "core/vector.h"
-#include "models/linearMotion.h"
-#include "models/rigidPose.h"
-#include "models/rotationMotion.h"
-#include "models/tableMotion.h"
+#include "motion/linearMotion.h"
+#include "motion/rigidPose.h"
+#include "motion/rotationMotion.h"
+#include "motion/tableMotion.h"
 #include "particles/particleSet.h"
 
 namespace sph {

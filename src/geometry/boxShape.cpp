@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+
+#include "geometry/preProcessDict.h"
 
 namespace sph::geometry {
 
@@ -93,6 +98,27 @@ vtkSmartPointer<vtkPolyData> BoxShape::surface() const {
   polyData->SetPoints(points);
   polyData->SetPolys(cells);
   return polyData;
+}
+
+namespace {
+
+std::shared_ptr<const Shape> readBoxShape(const Dictionary& d, const ShapeEntry& entry) {
+  const int dimension = entry.dimension;
+  Point min, max;
+  readBox(d, dimension, min, max);
+  std::array<bool, 6> open{};
+  if (d.found("open")) {
+    const std::vector<std::string> all{"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+    for (const std::string& face : d.wordList("open", sideNames(dimension)))
+      open[static_cast<std::size_t>(std::find(all.begin(), all.end(), face) - all.begin())] = true;
+  }
+  return std::make_shared<BoxShape>(min, max, dimension, open);
+}
+
+}  // namespace
+
+ShapeType boxShapeType() {
+  return {.keys = {"min", "max"}, .wallKeys = {"open"}, .placingKey = "max", .read = readBoxShape};
 }
 
 }  // namespace sph::geometry

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "geometry/shape.h"
+#include "geometry/shapeType.h"
 
 namespace sph::geometry {
 
@@ -26,5 +27,8 @@ class BoxShape : public Shape {
   int dimension_;
   std::array<bool, 6> open_;
 };
+
+// A box entry of `shapes`: min, max; as a wall also open (faces left out, as walls.box).
+ShapeType boxShapeType();
 
 }  // namespace sph::geometry

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include <vtkCylinderSource.h>
@@ -10,6 +11,8 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <Eigen/Geometry>
+
+#include "geometry/preProcessDict.h"
 
 namespace sph::geometry {
 
@@ -85,6 +88,24 @@ vtkSmartPointer<vtkPolyData> CylinderShape::surface() const {
   placed->SetTransform(transform);
   placed->Update();
   return placed->GetOutput();
+}
+
+namespace {
+
+std::shared_ptr<const Shape> readCylinderShape(const Dictionary& d, const ShapeEntry& entry) {
+  const Point start = readPoint(d, "start", entry.dimension),
+              end = readPoint(d, "end", entry.dimension);
+  if (!((end - start).norm() > 0.0)) d.fail("end", "the axis end must differ from its start");
+  return std::make_shared<CylinderShape>(start, end, d.scalar("radius", Bounds::positive()));
+}
+
+}  // namespace
+
+ShapeType cylinderShapeType() {
+  return {.keys = {"start", "end", "radius"},
+          .placingKey = "radius",
+          .onlyDimension = 3,
+          .read = readCylinderShape};
 }
 
 }  // namespace sph::geometry

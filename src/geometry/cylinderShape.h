@@ -1,6 +1,7 @@
 #pragma once
 // A solid circular cylinder (3D): the axis from start to end, closed by its two end discs.
 #include "geometry/shape.h"
+#include "geometry/shapeType.h"
 
 namespace sph::geometry {
 
@@ -18,5 +19,8 @@ class CylinderShape : public Shape {
   Point start_, axis_;  // axis_: unit vector from start to end
   double length_, radius_;
 };
+
+// A cylinder entry of `shapes`: start, end (the points of its axis), radius; 3D only.
+ShapeType cylinderShapeType();
 
 }  // namespace sph::geometry

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <memory>
 
 #include <fmt/format.h>
 #include <vtkCellArray.h>
@@ -222,6 +223,68 @@ Point MeshShape::closestPoint(const Point& p) const {
   double distance2 = 0.0;
   locator_->FindClosestPoint(x, closest, cell_, cellId, subId, distance2);
   return {closest[0], closest[1], closest[2]};
+}
+
+namespace {
+
+MeshTransform readTransform(const Dictionary& d) {
+  MeshTransform t;
+  if (d.found("scale")) {
+    if (d.isList("scale")) {
+      const auto s = d.scalarList("scale", {3}, Bounds::positive());
+      t.scale = {s[0], s[1], s[2]};
+    } else {
+      t.scale = Point::Constant(d.scalar("scale", Bounds::positive()));
+    }
+  }
+  if (d.found("rotate")) {
+    const std::vector<Dictionary> rotations =
+        d.isList("rotate") ? d.dictList("rotate") : std::vector<Dictionary>{d.subDict("rotate")};
+    for (const Dictionary& r : rotations) {
+      r.allowOnly({"axis", "angle"});
+      const auto a = r.scalarList("axis", {3});
+      const Point axis(a[0], a[1], a[2]);
+      if (!(axis.norm() > 0.0)) r.fail("axis", "the rotation axis must not be the zero vector");
+      t.rotations.push_back({axis, r.scalar("angle", Bounds::any())});
+    }
+  }
+  if (d.found("translate")) {
+    const auto v = d.scalarList("translate", {3});
+    t.translate = {v[0], v[1], v[2]};
+  }
+  return t;
+}
+
+std::shared_ptr<const Shape> readMeshShape(const Dictionary& d, const ShapeEntry& entry) {
+  const std::string file = d.text("file");
+  const std::filesystem::path geometryDir = entry.caseDir / "constant" / "geometry";
+  const std::filesystem::path path = geometryDir / file;
+  const std::string ext = lowerExtension(path);
+  if (ext != ".stl" && ext != ".obj") {
+    d.fail("file", fmt::format("'{}' is neither an .stl nor an .obj file", file));
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    d.fail("file", fmt::format("{} not found (mesh files live in constant/geometry/ of the case)",
+                               path.string()));
+  }
+  const MeshTransform transform = readTransform(d);
+  const std::string where = fmt::format("{}: {}.file", d.where("file"), d.scope());
+  return std::make_shared<MeshShape>(path, transform, entry.mustBeClosed, where);
+}
+
+std::string describeMesh(const Dictionary& d) {
+  return fmt::format("mesh {}", d.text("file"));
+}
+
+}  // namespace
+
+ShapeType meshShapeType() {
+  return {.keys = {"file", "scale", "rotate", "translate"},
+          .placingKey = "file",
+          .onlyDimension = 3,
+          .read = readMeshShape,
+          .describe = describeMesh};
 }
 
 }  // namespace sph::geometry

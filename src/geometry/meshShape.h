@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include "geometry/shape.h"
+#include "geometry/shapeType.h"
 
 class vtkCellLocator;
 class vtkGenericCell;
@@ -47,5 +48,8 @@ class MeshShape : public Shape {
   double volume_ = 0.0;
   AxisBox bounds_;
 };
+
+// A mesh entry of `shapes`: file (in constant/geometry/), scale, rotate, translate; 3D only.
+ShapeType meshShapeType();
 
 }  // namespace sph::geometry

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <fmt/format.h>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+
+#include "core/errors.h"
 
 namespace sph::geometry {
 
@@ -142,6 +145,31 @@ vtkSmartPointer<vtkPolyData> PolygonShape::surface() const {
   polyData->SetPoints(points);
   polyData->SetLines(lines);
   return polyData;
+}
+
+namespace {
+
+std::shared_ptr<const Shape> readPolygonShape(const Dictionary& d, const ShapeEntry&) {
+  const auto lists = d.scalarLists("vertices", {3});
+  std::vector<Point> vertices;
+  for (std::size_t i = 0; i < lists.size(); ++i) {
+    const auto& v = lists[i];
+    if (v[1] != 0.0) {
+      throw InputError(fmt::format("{}: a polygon lies in the x-z plane, so y must be 0, got {}",
+                                   d.whereElement("vertices", i), v[1]));
+    }
+    vertices.emplace_back(v[0], 0.0, v[2]);
+  }
+  const std::string problem = PolygonShape::problem(vertices);
+  if (!problem.empty()) d.fail("vertices", problem);
+  return std::make_shared<PolygonShape>(vertices);
+}
+
+}  // namespace
+
+ShapeType polygonShapeType() {
+  return {
+      .keys = {"vertices"}, .placingKey = "vertices", .onlyDimension = 2, .read = readPolygonShape};
 }
 
 }  // namespace sph::geometry

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geometry/shape.h"
+#include "geometry/shapeType.h"
 
 namespace sph::geometry {
 
@@ -26,5 +27,8 @@ class PolygonShape : public Shape {
  private:
   std::vector<Point> vertices_;
 };
+
+// A polygon entry of `shapes`: vertices [[x, 0, z], ...]; 2D only.
+ShapeType polygonShapeType();
 
 }  // namespace sph::geometry

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/selectionTable.h"
 #include "geometry/shapesDict.h"
 
 namespace sph::geometry {
@@ -136,6 +137,19 @@ void checkWallOnPeriodicAxes(const Dictionary& d, const std::string& type, const
   }
 }
 
+// The types of a named wall by name: the plates of a box's faces, or one plate.
+using WallTypes = SelectionTable<std::vector<Plate>, const Dictionary&, const std::string&, int>;
+
+const WallTypes& wallTypes() {
+  static const auto table =
+      WallTypes("wall type")
+          .add("box", boxFaces)
+          .add("plate", [](const Dictionary& d, const std::string& name, int dimension) {
+            return std::vector<Plate>{plate(d, name, dimension)};
+          });
+  return table;
+}
+
 void readWalls(const Dictionary& section, BodyKind kind, int dimension, Geometry& g) {
   for (const std::string& name : section.keys()) {
     const Dictionary d = section.subDict(name);
@@ -143,9 +157,8 @@ void readWalls(const Dictionary& section, BodyKind kind, int dimension, Geometry
     Body body;
     body.name = name;
     body.kind = kind;
-    const std::string type = d.word("type", {"box", "plate"});
-    body.plates = type == "box" ? boxFaces(d, name, dimension)
-                                : std::vector<Plate>{plate(d, name, dimension)};
+    const std::string type = d.word("type", wallTypes().names());
+    body.plates = wallTypes().select(type, d, "type", d, name, dimension);
     body.layers = static_cast<int>(d.integer("layers", 2, 1, 2));
     checkWallOnPeriodicAxes(d, type, body, g);
     g.bodies.push_back(body);

@@ -1,6 +1,7 @@
 #include "geometry/sphereShape.h"
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include <vtkCellArray.h>
@@ -8,6 +9,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSphereSource.h>
+
+#include "geometry/preProcessDict.h"
 
 namespace sph::geometry {
 
@@ -63,6 +66,20 @@ vtkSmartPointer<vtkPolyData> SphereShape::surface() const {
   polyData->SetPoints(points);
   polyData->SetLines(lines);
   return polyData;
+}
+
+namespace {
+
+std::shared_ptr<const Shape> readSphereShape(const Dictionary& d, const ShapeEntry& entry) {
+  const Point centre = readPoint(d, "centre", entry.dimension);
+  return std::make_shared<SphereShape>(centre, d.scalar("radius", Bounds::positive()),
+                                       entry.dimension);
+}
+
+}  // namespace
+
+ShapeType sphereShapeType() {
+  return {.keys = {"centre", "radius"}, .placingKey = "radius", .read = readSphereShape};
 }
 
 }  // namespace sph::geometry

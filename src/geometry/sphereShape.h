@@ -1,6 +1,7 @@
 #pragma once
 // A sphere; in a 2D case its section by the x-z plane, a circle (the centre has y = 0).
 #include "geometry/shape.h"
+#include "geometry/shapeType.h"
 
 namespace sph::geometry {
 
@@ -19,5 +20,8 @@ class SphereShape : public Shape {
   double radius_;
   int dimension_;
 };
+
+// A sphere entry of `shapes`: centre, radius (in 2D the circle in the x-z plane).
+ShapeType sphereShapeType();
 
 }  // namespace sph::geometry

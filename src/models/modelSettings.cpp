@@ -2,28 +2,69 @@
 
 #include <fmt/format.h>
 
+#include "core/selectionTable.h"
+
 namespace sph {
+
+namespace {
+
+// Each model's names, written once: the dictionary's word is read out of a table's names (its
+// message for another word lists them), then the table gives the model.
+const SelectionTable<KernelType>& kernels() {
+  static const auto table = [] {
+    SelectionTable<KernelType> t("kernel");
+    for (std::size_t k = 0; k < kernelNames().size(); ++k)  // in the order of KernelType
+      t.add(kernelNames()[k], [k] { return static_cast<KernelType>(k); });
+    return t;
+  }();
+  return table;
+}
+
+const SelectionTable<TimeScheme>& timeSchemes() {
+  static const auto table =
+      SelectionTable<TimeScheme>("time scheme")
+          .add("predictorCorrector", [] { return TimeScheme::predictorCorrector; })
+          .add("symplectic", [] { return TimeScheme::symplectic; });
+  return table;
+}
+
+const SelectionTable<ViscosityModel>& viscosityModels() {
+  static const auto table = SelectionTable<ViscosityModel>("viscosity model")
+                                .add("none", [] { return ViscosityModel::none; })
+                                .add("artificial", [] { return ViscosityModel::artificial; })
+                                .add("laminar", [] { return ViscosityModel::laminar; });
+  return table;
+}
+
+const SelectionTable<DensityDiffusion>& densityDiffusionModels() {
+  static const auto table =
+      SelectionTable<DensityDiffusion>("density diffusion model")
+          .add("none", [] { return DensityDiffusion::none; })
+          .add("molteniColagrossi", [] { return DensityDiffusion::molteniColagrossi; })
+          .add("fourtakas", [] { return DensityDiffusion::fourtakas; });
+  return table;
+}
+
+// The word at key (def when absent) out of table's names, and the model it selects.
+template <typename Model>
+Model selected(const Dictionary& d, const std::string& key, const std::string& def,
+               const SelectionTable<Model>& table) {
+  return table.select(d.word(key, def, table.names()), d, key);
+}
+
+}  // namespace
 
 ModelSettings readModelSettings(const Dictionary& dict) {
   dict.allowOnly({"kernel", "hdx", "timeScheme", "viscosity", "densityDiffusion", "xsph",
                   "densityFilter", "boundary", "densityLimits"});
   ModelSettings s;
-  s.kernel = dict.word("kernel", "cubicSpline", kernelNames()) == "wendlandC2"
-                 ? KernelType::wendlandC2
-                 : KernelType::cubicSpline;
+  s.kernel = selected(dict, "kernel", "cubicSpline", kernels());
   s.hdx = dict.scalar("hdx", 1.3, Bounds::closed(0.5, 4.0));
-  s.timeScheme = dict.word("timeScheme", "predictorCorrector", {"predictorCorrector", "symplectic"}) ==
-                         "symplectic"
-                     ? TimeScheme::symplectic
-                     : TimeScheme::predictorCorrector;
+  s.timeScheme = selected(dict, "timeScheme", "predictorCorrector", timeSchemes());
 
   const Dictionary viscosity = dict.optionalSubDict("viscosity");
   viscosity.allowOnly({"model", "alpha", "beta"});
-  const std::string viscosityModel =
-      viscosity.word("model", "artificial", {"none", "artificial", "laminar"});
-  s.viscosity = viscosityModel == "artificial" ? ViscosityModel::artificial
-                : viscosityModel == "laminar"  ? ViscosityModel::laminar
-                                               : ViscosityModel::none;
+  s.viscosity = selected(viscosity, "model", "artificial", viscosityModels());
   if (s.viscosity == ViscosityModel::artificial) {
     s.alpha = viscosity.scalar("alpha", 0.08, Bounds::closed(0.0, 10.0));
     s.beta = viscosity.scalar("beta", 0.0, Bounds::closed(0.0, 10.0));
@@ -31,11 +72,7 @@ ModelSettings readModelSettings(const Dictionary& dict) {
 
   const Dictionary diffusion = dict.optionalSubDict("densityDiffusion");
   diffusion.allowOnly({"model", "delta"});
-  const std::string diffusionModel =
-      diffusion.word("model", "none", {"none", "molteniColagrossi", "fourtakas"});
-  s.densityDiffusion = diffusionModel == "molteniColagrossi" ? DensityDiffusion::molteniColagrossi
-                       : diffusionModel == "fourtakas"      ? DensityDiffusion::fourtakas
-                                                            : DensityDiffusion::none;
+  s.densityDiffusion = selected(diffusion, "model", "none", densityDiffusionModels());
   if (s.densityDiffusion != DensityDiffusion::none) {
     s.diffusionDelta = diffusion.scalar("delta", 0.1, Bounds::leftOpen(0.0, 1.0));
   }

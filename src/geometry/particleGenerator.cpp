@@ -219,7 +219,7 @@ ParticleLayout layoutParticles(const Geometry& g, GenerationReport& report) {
   // The deepest water column: of the blocks and of the fills (whole rows).
   layout.referenceDepth = blocksDepth(g);
   for (const ShapeReport& s : report.shapes) {
-    if (s.role == "fluid" && s.made > 0)
+    if (s.role == ShapeRole::fluid && s.made > 0)
       layout.referenceDepth = std::max(layout.referenceDepth, s.depth);
   }
 

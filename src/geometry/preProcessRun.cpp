@@ -34,8 +34,9 @@ void logShapes(const geometry::GenerationReport& report, int dimension) {
   const char* unit = dimension == 2 ? "m^2" : "m^3";
   const char* measure = dimension == 2 ? "area" : "volume";
   for (const geometry::ShapeReport& s : report.shapes) {
-    const std::string label = fmt::format("Shape '{}' ({} {})", s.name, s.role, s.description);
-    if (s.role == "fluid") {
+    const std::string label =
+        fmt::format("Shape '{}' ({} {})", s.name, geometry::roleName(s.role), s.description);
+    if (s.role == geometry::ShapeRole::fluid) {
       const double percent = s.shapeVolume > 0.0 ? 100.0 * s.madeVolume / s.shapeVolume : 0.0;
       log::info(
           "{}: {} particles, {:.6g} {} = {:.2f} % of its {} {:.6g} {}, hydrostatic from "
@@ -45,7 +46,7 @@ void logShapes(const geometry::GenerationReport& report, int dimension) {
           s.alreadyWater > 0
               ? fmt::format(" ({} lattice points inside were water already)", s.alreadyWater)
               : "");
-    } else if (s.role == "remove") {
+    } else if (s.role == geometry::ShapeRole::remove) {
       log::info("{}: removed {} fluid particles", label, s.removed);
     } else {
       log::info("{}: {} boundary particles ({} on the surface, {} behind it){}", label, s.made,

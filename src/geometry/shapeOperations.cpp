@@ -16,22 +16,8 @@ namespace sph::geometry {
 
 namespace {
 
-const char* roleName(ShapeRole role) {
-  switch (role) {
-    case ShapeRole::fluid: return "fluid";
-    case ShapeRole::fixedWall: return "fixedWall";
-    case ShapeRole::movingWall: return "movingWall";
-    case ShapeRole::remove: return "remove";
-  }
-  return "";
-}
-
 const char* axisName(int a) {
   return a == 0 ? "x" : a == 1 ? "y" : "z";
-}
-
-bool isWall(ShapeRole role) {
-  return role == ShapeRole::fixedWall || role == ShapeRole::movingWall;
 }
 
 AxisBox grown(AxisBox box, double by) {
@@ -69,7 +55,7 @@ class ShapeApplier {
       const ShapeSpec& spec = g_.shapes[s];
       ShapeReport report;
       report.name = spec.name;
-      report.role = roleName(spec.role);
+      report.role = spec.role;
       report.description = spec.description;
       const int index = static_cast<int>(s);
       if (spec.role == ShapeRole::fluid) fill(spec, index, report);

@@ -15,7 +15,7 @@ namespace sph::geometry {
 
 struct ShapeReport {
   std::string name;
-  std::string role;         // fluid, fixedWall, movingWall, remove
+  ShapeRole role = ShapeRole::fluid;
   std::string description;  // "box", "mesh obstacle.stl", ...
   std::size_t made = 0;     // particles this entry made
   std::size_t kept = 0;     // of those, still there at the end

@@ -50,6 +50,21 @@ class Shape;  // geometry/shape.h
 // What an entry of `shapes` does, in list order.
 enum class ShapeRole { fluid, fixedWall, movingWall, remove };
 
+// Its word in preProcessDict (and the log).
+inline const char* roleName(ShapeRole role) {
+  switch (role) {
+    case ShapeRole::fluid: return "fluid";
+    case ShapeRole::fixedWall: return "fixedWall";
+    case ShapeRole::movingWall: return "movingWall";
+    case ShapeRole::remove: return "remove";
+  }
+  return "";
+}
+
+inline bool isWall(ShapeRole role) {
+  return role == ShapeRole::fixedWall || role == ShapeRole::movingWall;
+}
+
 // Where the water is, relative to a wall shape's surface: outside it (a solid obstacle),
 // inside it (a container) or on both sides (a sheet: one layer, no solid side).
 enum class FluidSide { outside, inside, both };

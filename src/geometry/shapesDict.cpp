@@ -42,11 +42,13 @@ const SelectionTable<ShapeType>& shapeTypes() {
 }
 
 const SelectionTable<ShapeRole>& shapeRoles() {
-  static const auto table = SelectionTable<ShapeRole>("shape role")
-                                .add("fluid", [] { return ShapeRole::fluid; })
-                                .add("fixedWall", [] { return ShapeRole::fixedWall; })
-                                .add("movingWall", [] { return ShapeRole::movingWall; })
-                                .add("remove", [] { return ShapeRole::remove; });
+  static const auto table = [] {
+    SelectionTable<ShapeRole> t("shape role");
+    for (ShapeRole r :
+         {ShapeRole::fluid, ShapeRole::fixedWall, ShapeRole::movingWall, ShapeRole::remove})
+      t.add(roleName(r), [r] { return r; });
+    return t;
+  }();
   return table;
 }
 
@@ -58,17 +60,10 @@ const SelectionTable<FluidSide>& fluidSides() {
   return table;
 }
 
-bool isWall(ShapeRole role) {
-  return role == ShapeRole::fixedWall || role == ShapeRole::movingWall;
-}
-
-const char* roleWord(BodyKind kind) {
-  switch (kind) {
-    case BodyKind::fluid: return "fluid";
-    case BodyKind::fixedWall: return "fixedWall";
-    case BodyKind::movingWall: return "movingWall";
-  }
-  return "";
+ShapeRole roleOf(BodyKind kind) {
+  return kind == BodyKind::fluid       ? ShapeRole::fluid
+         : kind == BodyKind::fixedWall ? ShapeRole::fixedWall
+                                       : ShapeRole::movingWall;
 }
 
 BodyKind bodyKindOf(ShapeRole role) {
@@ -121,15 +116,14 @@ void checkInDomain(const Dictionary& d, const ShapeSpec& spec, const ShapeType& 
 
 void readShapes(const Dictionary& dict, const fs::path& caseDir, Geometry& g) {
   // Each name keeps one role: the named sections' bodies first, then the entries.
-  std::map<std::string, std::string> roleOfName;
-  for (const Body& b : g.bodies) roleOfName[b.name] = roleWord(b.kind);
+  std::map<std::string, ShapeRole> roleOfName;
+  for (const Body& b : g.bodies) roleOfName[b.name] = roleOf(b.kind);
 
   for (const Dictionary& d : dict.dictList("shapes")) {
     const std::string name = d.text("name");
     checkName(d, name);
-    const std::string roleText = d.word("role", shapeRoles().names());
+    const ShapeRole role = shapeRoles().select(d.word("role", shapeRoles().names()), d, "role");
     const std::string typeName = d.word("type", shapeTypes().names());
-    const ShapeRole role = shapeRoles().select(roleText, d, "role");
     const ShapeType type = shapeTypes().select(typeName, d, "type");
     d.allowOnly(allowedKeys(type, role));
     if (g.dimension == 2 && type.onlyDimension == 3) {
@@ -142,12 +136,12 @@ void readShapes(const Dictionary& dict, const fs::path& caseDir, Geometry& g) {
              fmt::format("a {} is 2D only (the x-z plane): in a 3D case use a mesh", typeName));
     }
     const auto known = roleOfName.find(name);
-    if (known != roleOfName.end() && known->second != roleText) {
+    if (known != roleOfName.end() && known->second != role) {
       d.fail("name", fmt::format("'{}' is already used with role {}: a name keeps one role (a "
                                  "body is one kind of particle)",
-                                 name, known->second));
+                                 name, roleName(known->second)));
     }
-    roleOfName[name] = roleText;
+    roleOfName[name] = role;
 
     ShapeSpec spec;
     spec.name = name;

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/log.h"
+#include "core/selectionTable.h"
 #include "postProcess/damBreakSolutions.h"
 
 namespace fs = std::filesystem;
@@ -34,14 +35,23 @@ std::optional<std::array<double, 2>> readOwnWindow(const Dictionary& dict) {
   return readWindow(dict, {});
 }
 
+// The analytic solutions by name; none compares with none.
+const SelectionTable<DamBreakReference::Type>& referenceTypes() {
+  using Type = DamBreakReference::Type;
+  static const auto table = SelectionTable<Type>("reference type")
+                                .add("stoker", [] { return Type::stoker; })
+                                .add("ritter", [] { return Type::ritter; })
+                                .add("none", [] { return Type::none; });
+  return table;
+}
+
 DamBreakReference readReference(const Dictionary& dict) {
   DamBreakReference r;
   if (!dict.found("reference")) return r;
   const Dictionary ref = dict.subDict("reference");
   ref.allowOnly({"type", "x0", "h0", "h1", "g", "releaseTime", "errorScale", "errorWindow"});
-  const std::string type = ref.word("type", {"stoker", "ritter", "none"});
-  if (type == "none") return r;
-  r.type = type == "stoker" ? DamBreakReference::Type::stoker : DamBreakReference::Type::ritter;
+  r.type = referenceTypes().select(ref.word("type", referenceTypes().names()), ref, "type");
+  if (r.type == DamBreakReference::Type::none) return r;
   r.x0 = ref.scalar("x0");
   r.h0 = ref.scalar("h0", Bounds::positive());
   if (r.type == DamBreakReference::Type::stoker) {

@@ -1,30 +1,5 @@
-#pragma once
-// Reading constant/motionProperties: one entry per moving body (its name as in the movingWalls
-// of system/preProcessDict), of one of three types. Every motion ends (a time, a displacement,
-// an angle or the table's last row); after that the body stays where it is.
-//
-//   gate:                      # translation at constant velocity
-//     type: linear
-//     velocity: [0, 0, 1.5]    # m/s
-//     startTime: 0             # s (default 0)
-//     endDisplacement: 0.25    # m (or endTime: s)
-//   flap:                      # rigid rotation about an axis through a point
-//     type: rotation
-//     centre: [0.5, 0, 0.02]   # m: a point on the axis
-//     axis: [0, 1, 0]          # its direction (any length); in 2D (x-z plane) along y: [0, +-1, 0]
-//     angularVelocity: 2.0     # rad/s, right-handed about axis (about +y: +z turns to +x)
-//     startTime: 0             # s (default 0)
-//     endAngle: 0.5            # rad: the angle turned, then it stops (or endTime: s)
-//   paddle:                    # displacement against time, interpolated linearly
-//     type: table
-//     file: paddle.dat         # in constant/ (or an absolute path): lines 't dx dy dz'
-//                              #   (s, m from the start position; '#' starts a comment)
-//     # positions: [[0, 0, 0, 0], [0.5, 0.1, 0, 0], [1.0, 0, 0, 0]]   # or inline rows
-//
-// A table needs at least two rows with increasing times; before its first time the body stays at
-// the first row, after its last at the last row (so a first row of non-zero displacement moves
-// the body there at the start). Velocities are exact: u, omega x (x - c), the slope of the
-// table's interval (at a table time, of the interval starting there).
+#include "motion/readMotions.h"
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -37,12 +12,12 @@
 #include "core/dictionaryVector.h"
 #include "core/errors.h"
 #include "core/log.h"
-#include "models/motion.h"
-#include "models/motionTableFile.h"
+#include "core/selectionTable.h"
+#include "motion/motionTableFile.h"
 
 namespace sph {
 
-namespace motionReading {
+namespace {
 
 // startTime and the end of a motion that moves at speed (m/s or rad/s): endTime, or the end
 // distance (m or rad) under endKey; exactly one of the two.
@@ -52,7 +27,7 @@ struct Span {
   double endAmount = std::numeric_limits<double>::infinity();
 };
 
-inline Span readSpan(const Dictionary& m, const std::string& endKey, double speed) {
+Span readSpan(const Dictionary& m, const std::string& endKey, double speed) {
   Span span;
   span.startTime = m.scalar("startTime", 0.0, Bounds::nonNegative());
   if (m.found("endTime") && m.found(endKey)) {
@@ -167,7 +142,18 @@ TableMotion<Dim> readTable(const Dictionary& m) {
   return TableMotion<Dim>(std::move(times), std::move(displacements));
 }
 
-}  // namespace motionReading
+// The motion types by name: the one list of them (the error for another names them).
+template <int Dim>
+const SelectionTable<Motion<Dim>, const Dictionary&>& motionTypes() {
+  static const auto table =
+      SelectionTable<Motion<Dim>, const Dictionary&>("motion type")
+          .add("linear", [](const Dictionary& m) { return Motion<Dim>(readLinear<Dim>(m)); })
+          .add("rotation", [](const Dictionary& m) { return Motion<Dim>(readRotation<Dim>(m)); })
+          .add("table", [](const Dictionary& m) { return Motion<Dim>(readTable<Dim>(m)); });
+  return table;
+}
+
+}  // namespace
 
 template <int Dim>
 BodyMotions<Dim> readMotions(const Dictionary& dict, const std::vector<std::string>& bodyNames,
@@ -186,16 +172,15 @@ BodyMotions<Dim> readMotions(const Dictionary& dict, const std::vector<std::stri
       continue;
     }
     const Dictionary m = dict.subDict(bodyNames[b]);
-    const std::string type = m.word("type", {"linear", "rotation", "table"});
-    if (type == "linear") {
-      motions[b] = motionReading::readLinear<Dim>(m);
-    } else if (type == "rotation") {
-      motions[b] = motionReading::readRotation<Dim>(m);
-    } else {
-      motions[b] = motionReading::readTable<Dim>(m);
-    }
+    const auto& types = motionTypes<Dim>();
+    motions[b] = types.select(m.word("type", types.names()), m, "type", m);
   }
   return motions;
 }
+
+template BodyMotions<2> readMotions<2>(const Dictionary&, const std::vector<std::string>&,
+                                       const std::vector<bool>&);
+template BodyMotions<3> readMotions<3>(const Dictionary&, const std::vector<std::string>&,
+                                       const std::vector<bool>&);
 
 }  // namespace sph

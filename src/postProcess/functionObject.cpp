@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/log.h"
 #include "core/process.h"
+#include "core/selectionTable.h"
 #include "io/timeDirectories.h"
 
 namespace fs = std::filesystem;
@@ -37,27 +38,36 @@ bool runGnuplot(const fs::path& directory, const std::string& script) {
   return false;
 }
 
+namespace {
+
+using FunctionObjectTable = SelectionTable<std::unique_ptr<FunctionObject>, const Dictionary&,
+                                           const FunctionObjectContext&>;
+
+// The one list of function object types (each type's maker is in its own file).
+const FunctionObjectTable& functionObjectTable() {
+  static const FunctionObjectTable table = [] {
+    FunctionObjectTable t("function object type");
+    t.add("waveFront", makeWaveFront)
+        .add("surfaceExtract", makeSurfaceExtract)
+        .add("probes", makeProbes)
+        .add("hydrostaticError", makeHydrostaticError)
+        .add("velocityProfile", makeVelocityProfile)
+        .add("probeComparison", makeProbeComparison);
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
 const std::vector<std::string>& functionObjectTypes() {
-  static const std::vector<std::string> types = {"waveFront", "surfaceExtract", "probes",
-                                                  "hydrostaticError", "velocityProfile",
-                                                  "probeComparison"};
+  static const std::vector<std::string> types = functionObjectTable().names();
   return types;
 }
 
 std::unique_ptr<FunctionObject> makeFunctionObject(const std::string& type, const Dictionary& dict,
                                                    const FunctionObjectContext& context) {
-  if (type == "waveFront") return makeWaveFront(dict, context);
-  if (type == "surfaceExtract") return makeSurfaceExtract(dict, context);
-  if (type == "probes") return makeProbes(dict, context);
-  if (type == "hydrostaticError") return makeHydrostaticError(dict, context);
-  if (type == "velocityProfile") return makeVelocityProfile(dict, context);
-  if (type == "probeComparison") return makeProbeComparison(dict, context);
-  std::string known;
-  for (const auto& t : functionObjectTypes()) known += (known.empty() ? "" : ", ") + t;
-  const std::string suggestion = closestMatch(type, functionObjectTypes());
-  throw InputError(fmt::format("{}: unknown function object type '{}'{} (known: {})", dict.where("type"),
-                               type, suggestion.empty() ? "" : fmt::format(", did you mean '{}'?", suggestion),
-                               known));
+  return functionObjectTable().select(type, dict, "type", dict, context);
 }
 
 }  // namespace sph::postProcess

@@ -16,11 +16,13 @@
 #include <fmt/format.h>
 
 #include "core/dictionary.h"
+#include "core/errors.h"
 #include "geometry/initialParticles.h"
 #include "io/particleConversion.h"
 #include "models/modelSettings.h"
 #include "postProcess/frontTracking.h"
 #include "solver/runControl.h"
+#include "solver/runTime.h"
 #include "solver/simulation.h"
 
 namespace fs = std::filesystem;
@@ -43,22 +45,26 @@ double peakMiB() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-// The solver's step as sphFoam takes it (CFL time step), without writing.
+// The clock of a bench run: sphFoam's time step (RunTime) without write times, up to endTime
+// (infinite for the timed blocks, which count steps).
 template <int Dim>
-void advanceSteps(Simulation<Dim>& sim, const RunControl& rc, long steps) {
-  for (long s = 0; s < steps; ++s) {
-    sim.advance(std::min(sim.evaluate().stable(rc.cflNumber), rc.maxDeltaT));
+RunTime benchClock(const Simulation<Dim>& sim, const RunControl& rc, double endTime) {
+  return RunTime(rc, endTime,
+                 {sim.smoothingLength(), sim.equationOfState().c0, sim.viscousStepLimit()});
+}
+
+// The solver's step as sphFoam takes it, without writing.
+template <int Dim>
+void step(Simulation<Dim>& sim, RunTime& clock) {
+  if (!clock.advance(sim)) {
+    throw BreakdownError(fmt::format("the stable time step {:.4g} s fell below the floor {:.4g} s",
+                                     clock.stableDeltaT(), clock.deltaTFloor()));
   }
 }
 
 template <int Dim>
-void advanceTo(Simulation<Dim>& sim, const RunControl& rc, double endTime) {
-  while (sim.time() < endTime * (1.0 - 1e-14)) {
-    const double dt = std::min(sim.evaluate().stable(rc.cflNumber), rc.maxDeltaT);
-    const double remaining = endTime - sim.time();
-    sim.advance(std::min(dt, remaining));
-    if (dt >= remaining) sim.setTime(endTime);
-  }
+void advanceSteps(Simulation<Dim>& sim, RunTime& clock, long steps) {
+  for (long s = 0; s < steps; ++s) step(sim, clock);
 }
 
 template <int Dim>
@@ -72,14 +78,15 @@ BenchResult measure(const BenchCase& c, const geometry::InitialParticles& made,
   };
   {
     Simulation<Dim> sim = makeSimulation();
-    advanceSteps(sim, rc, c.warmupSteps);
+    RunTime clock = benchClock(sim, rc, std::numeric_limits<double>::infinity());
+    advanceSteps(sim, clock, c.warmupSteps);
     // The fastest of a few blocks of steps: the other programs of a shared machine only ever
     // slow a block down, so the minimum is the repeatable figure.
     const long buildsBefore = sim.neighbourList().builds();
     r.wallSeconds = std::numeric_limits<double>::infinity();
     for (int block = 0; block < c.repeats; ++block) {
       const auto start = std::chrono::steady_clock::now();
-      advanceSteps(sim, rc, c.steps);
+      advanceSteps(sim, clock, c.steps);
       r.wallSeconds = std::min(
           r.wallSeconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
@@ -98,7 +105,7 @@ BenchResult measure(const BenchCase& c, const geometry::InitialParticles& made,
   if (c.boreTime > 0.0) {
     Simulation<Dim> sim = makeSimulation();
     const auto start = std::chrono::steady_clock::now();
-    advanceTo(sim, rc, c.boreTime);
+    for (RunTime clock = benchClock(sim, rc, c.boreTime); clock.loop();) step(sim, clock);
     r.boreWallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     io::ParticleFileData state = made.particles;
     const Tait& eos = sim.equationOfState();

@@ -175,9 +175,6 @@ class Simulation {
     }
   }
 
-  // Sets the time exactly (used to land on write times without accumulated round-off).
-  void setTime(double t) { time_ = t; }
-
   // "" if the state is sound, else what broke: non-finite values, density outside the limits,
   // a fluid particle outside the domain.
   std::string breakdown() const {

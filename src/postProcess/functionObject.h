@@ -59,16 +59,18 @@ std::string formatValue(double v);
 // data and the script stay there to plot by hand) and false; a plot is never an error.
 bool runGnuplot(const std::filesystem::path& directory, const std::string& script);
 
-// The types known, for errors and -help.
+// The types known (the names of the selection table in functionObject.cpp, in its order), for
+// errors and -help.
 const std::vector<std::string>& functionObjectTypes();
 
 // Makes the function object of a type from its dictionary (an entry of controlDict's functions,
 // or system/<type>Dict for an application). The dictionary's keys are checked by the type; an
-// unknown type is an InputError listing the known ones.
+// unknown type is the one-line InputError at the dictionary's type key listing the known ones
+// (core/selectionTable.h).
 std::unique_ptr<FunctionObject> makeFunctionObject(const std::string& type, const Dictionary& dict,
                                                    const FunctionObjectContext& context);
 
-// Each type's own maker (in its own file).
+// Each type's own maker (in its own file), registered in the table in functionObject.cpp.
 std::unique_ptr<FunctionObject> makeWaveFront(const Dictionary& dict, const FunctionObjectContext& context);
 std::unique_ptr<FunctionObject> makeSurfaceExtract(const Dictionary& dict,
                                                    const FunctionObjectContext& context);

@@ -153,16 +153,9 @@ class TimeLoop {
     lastStepsAtWrite_ = firstStep;
     int exitCode = exitCode::ok;
     while (runTime_.loop()) {
-      if (!evolve()) {
-        exitCode = exitCode::breakdown;
+      if (!evolve() || (runTime_.writeTime() && !checkAndWrite(wallStart))) {
+        exitCode = exitCode::breakdown;  // reported; the last good state is on disk
         break;
-      }
-      if (runTime_.writeTime()) {
-        if (!checkedWrite()) {
-          exitCode = exitCode::breakdown;
-          break;
-        }
-        reportProgress(wallStart);
       }
       runFunctionObjects(runTime_.writeTime());
     }
@@ -246,25 +239,27 @@ class TimeLoop {
     return true;
   }
 
-  // The state of a write time, unless an observer finds it broken (then false, and the last
-  // written state is the last good one).
-  bool checkedWrite() {
+  // Writes the state of a write time and logs the progress line, unless an observer finds the
+  // state broken (then false, and the last written state is the last good one).
+  bool checkAndWrite(std::chrono::steady_clock::time_point wallStart) {
+    const TimeState now = currentTimeState();
     for (RunObserver<Dim>* o : observers_) {
-      if (const std::string broken = o->beforeWrite(currentTimeState()); !broken.empty()) {
+      if (const std::string broken = o->beforeWrite(now); !broken.empty()) {
         stopAtBreakdown(broken, runTime_.lastWrittenTime());
         return false;
       }
     }
     write();
+    reportProgress(wallStart);
     return true;
   }
 
+  // The observers report the broken state now (diagnosis: <time>.failed and the message).
   void stopAtBreakdown(const std::string& what, double goodTime) {
     writer_.finish();
     fillState(sim_.particles(), runTime_.value());
-    for (RunObserver<Dim>* o : observers_) {
-      o->atBreakdown(what, metadata_, currentTimeState(), goodTime);
-    }
+    const TimeState now = currentTimeState();
+    for (RunObserver<Dim>* o : observers_) o->atBreakdown(what, metadata_, now, goodTime);
   }
 
   TimeState currentTimeState() const {

@@ -357,7 +357,10 @@ TEST(BoundaryPower, InactiveWithoutMovingBoundaries) {
 class EnergyFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(SPH_BINARY_DIR) / "testRuns" / "energyFileTest";
+    // One directory per test, so that ctest -j runs them side by side.
+    dir_ = fs::path(SPH_BINARY_DIR) / "testRuns" /
+           (std::string("energyFileTest_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
   }
   fs::path file() const { return dir_ / "postProcessing" / "energy" / "0" / "energy.dat"; }

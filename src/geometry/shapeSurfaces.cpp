@@ -7,11 +7,11 @@
 #include <vtkAppendPolyData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include "core/errors.h"
 #include "geometry/shape.h"
-#include "io/particleFile.h"
+#include "io/polyDataWriter.h"
+#include "io/vtkMessages.h"
 
 namespace fs = std::filesystem;
 
@@ -39,17 +39,12 @@ std::vector<fs::path> writeShapeSurfaces(const fs::path& caseDir, const Geometry
     for (const ShapeSpec* s : byName[name]) append->AddInputData(s->shape->surface());
     append->Update();
     const fs::path file = dir / (name + ".vtp");
-    const fs::path staged = dir / (name + ".vtp.tmp");
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(staged.string().c_str());
-    writer->SetInputData(append->GetOutput());
-    writer->SetDataModeToBinary();
-    if (writer->Write() != 1) {
-      fs::remove(staged, ec);
-      throw InputError(fmt::format("cannot write {}", file.string()));
-    }
-    fs::rename(staged, file, ec);
-    if (ec) throw InputError(fmt::format("cannot write {}: {}", file.string(), ec.message()));
+    // VTK's own defaults: base64 inside the XML, zlib at its default level, 32-bit headers.
+    io::writePolyData(file, append->GetOutput(),
+                      {.encoding = io::PolyDataEncoding::inlineBinary,
+                       .compressed = true,
+                       .compressionLevel = 6,
+                       .wideHeaders = false});
     written.push_back(file);
   }
   return written;

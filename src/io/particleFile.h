@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "io/vtkMessages.h"  // captureVtkErrors(), for the readers of other VTK files
+
 namespace sph::io {
 
 using Vec3 = std::array<double, 3>;
@@ -48,8 +50,9 @@ struct WriteOptions {
   bool compressed = false;  // zlib compression of the appended data
 };
 
-// Writes the particles to file (overwriting it). Particles are written in the order given;
-// callers pass them in id order. Throws InputError naming the file if it cannot be written.
+// Writes the particles to file (replacing it, through a temporary file and a rename:
+// polyDataWriter.h). Particles are written in the order given; callers pass them in id order.
+// Throws InputError naming the file if it cannot be written.
 void writeParticles(const std::filesystem::path& file, const ParticleFileData& data,
                     const WriteOptions& options = {});
 
@@ -59,9 +62,5 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
 // Any problem is an InputError with one line naming the file and what is wrong ("... array
 // 'density' missing", "... NaN in 'velocity' of particle id 17").
 ParticleFileData readParticles(const std::filesystem::path& file);
-
-// Installs (once per process) a vtkOutputWindow that turns VTK error messages into collected
-// text instead of printing to stderr, so that they can be reported as one-line errors.
-void captureVtkErrors();
 
 }  // namespace sph::io

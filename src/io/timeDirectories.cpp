@@ -1,4 +1,5 @@
-// Time directories, particles.pvd and crash-safe writing (doc/design.md sections 3.3, 3.5 and 8.4).
+// Time directories, ParaView collections (particles.pvd) and crash-safe writing (doc/design.md
+// sections 3.3, 3.5 and 8.4).
 #include "io/timeDirectories.h"
 
 #include <fcntl.h>
@@ -109,23 +110,28 @@ std::vector<TimeDirectory> listTimeDirectories(const fs::path& caseDir) {
   return result;
 }
 
-void writePvd(const fs::path& caseDir) {
+void writeCollection(const fs::path& dir, const std::string& fileName,
+                     const std::string& collectionName) {
   std::string text =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
-  for (const TimeDirectory& time : listTimeDirectories(caseDir)) {
+  for (const TimeDirectory& time : listTimeDirectories(dir)) {
     std::error_code ec;
-    if (!fs::is_regular_file(caseDir / time.name / "particles.vtp", ec)) continue;
+    if (!fs::is_regular_file(dir / time.name / fileName, ec)) continue;
     // 17 digits: ParaView's time is then exactly the solver's time.
-    text += fmt::format(
-        "    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}/particles.vtp\"/>\n",
-        time.value, time.name);
+    text +=
+        fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}/{}\"/>\n",
+                    time.value, time.name, fileName);
   }
   text +=
       "  </Collection>\n"
       "</VTKFile>\n";
-  writeFileAtomically(caseDir / "particles.pvd", text);
+  writeFileAtomically(dir / collectionName, text);
+}
+
+void writePvd(const fs::path& caseDir) {
+  writeCollection(caseDir, "particles.vtp", "particles.pvd");
 }
 
 void writeFileAtomically(const fs::path& file, const std::string& text) {

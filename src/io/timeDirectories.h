@@ -1,6 +1,6 @@
 #pragma once
 // The time-directory layout of a case (doc/design.md sections 3.3, 3.5 and 8.4): numeric
-// directory names, crash-safe writing under a temporary name, the particles.pvd collection.
+// directory names, crash-safe writing under a temporary name, the .pvd collections.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,8 +21,13 @@ std::string timeName(double time, int precision = 6);
 // name parses as a finite number; "0.1.tmp", "0.1.failed", "system" are not.
 std::vector<TimeDirectory> listTimeDirectories(const std::filesystem::path& caseDir);
 
-// Rewrites caseDir/particles.pvd to list <time>/particles.vtp of every time directory that holds
-// one, with its time value; written to a temporary file and renamed.
+// Rewrites dir/<collectionName> (a ParaView .pvd) to list <time>/<fileName> of every time
+// directory under dir that holds one, sorted by time, with its time value to 17 digits;
+// written to a temporary file and renamed. A run over part of the times keeps the others.
+void writeCollection(const std::filesystem::path& dir, const std::string& fileName,
+                     const std::string& collectionName);
+
+// The case's particles.pvd: writeCollection(caseDir, "particles.vtp", "particles.pvd").
 void writePvd(const std::filesystem::path& caseDir);
 
 // Crash-safe creation of a directory: files are written into "<final>.tmp/", commit() renames

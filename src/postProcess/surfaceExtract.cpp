@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 #include <vtkCellArray.h>
-#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFlyingEdges2D.h>
@@ -18,7 +17,6 @@
 #include <vtkStripper.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <climits>
@@ -32,7 +30,9 @@
 #include "core/errors.h"
 #include "core/log.h"
 #include "core/vector.h"
+#include "io/polyDataWriter.h"
 #include "io/timeDirectories.h"
+#include "io/vtkMessages.h"
 #include "models/modelSettings.h"
 #include "neighbours/cellList.h"
 #include "postProcess/sphInterpolation.h"
@@ -135,43 +135,6 @@ void scatterIndicator(const Kernel& kernel, const std::vector<io::Vec3>& positio
 // ---------------------------------------------------------------------------------------------
 // VTK
 
-// Collects the error messages of the VTK objects it observes (instead of VTK printing them),
-// each reduced to its text: VTK sends "ERROR: In <file>, line N\n<class> (0x...): <text>".
-class VtkErrorCollector : public vtkCommand {
- public:
-  static VtkErrorCollector* New() { return new VtkErrorCollector; }
-
-  void observe(vtkObject* object) { object->AddObserver(vtkCommand::ErrorEvent, this); }
-
-  void Execute(vtkObject*, unsigned long, void* callData) override {
-    if (callData == nullptr || messages_.size() >= 3) return;
-    std::string_view text(static_cast<const char*>(callData));
-    std::string clean;
-    while (!text.empty()) {
-      std::string_view line = text.substr(0, text.find('\n'));
-      text.remove_prefix(std::min(text.size(), line.size() + 1));
-      if (line.empty() || line.starts_with("ERROR: In ")) continue;
-      if (auto pointer = line.find(" (0x"); pointer != std::string_view::npos)
-        if (auto close = line.find("): ", pointer); close != std::string_view::npos)
-          line.remove_prefix(close + 3);
-      if (!clean.empty()) clean += ' ';
-      clean.append(line);
-    }
-    messages_.push_back(std::move(clean));
-  }
-
-  bool empty() const { return messages_.empty(); }
-  std::string text(const std::string& fallback) const {
-    if (messages_.empty()) return fallback;
-    std::string joined = messages_[0];
-    for (std::size_t i = 1; i < messages_.size(); ++i) joined += "; " + messages_[i];
-    return joined;
-  }
-
- private:
-  std::vector<std::string> messages_;
-};
-
 // The grid as VTK image data. A 2D grid goes in as an x-y image (x, z): vtkFlyingEdges2D
 // places the points of an x-z image off the plane (VTK 9.1).
 vtkSmartPointer<vtkImageData> toImage(const IndicatorGrid& grid, int dimension) {
@@ -210,9 +173,7 @@ void moveToXzPlane(vtkPolyData* surface) {
 // Flying edges, then in 2D the segments joined into polylines.
 vtkSmartPointer<vtkPolyData> contour(const IndicatorGrid& grid, int dimension, double isoValue) {
   if (grid.nodeCount() == 0) return vtkSmartPointer<vtkPolyData>::New();
-  io::captureVtkErrors();  // the executive's follow-up notes must not reach stderr
   const auto image = toImage(grid, dimension);
-  vtkNew<VtkErrorCollector> errors;
   vtkSmartPointer<vtkPolyDataAlgorithm> last;
   vtkNew<vtkFlyingEdges2D> lines;
   vtkNew<vtkStripper> stripper;
@@ -224,8 +185,6 @@ vtkSmartPointer<vtkPolyData> contour(const IndicatorGrid& grid, int dimension, d
     stripper->SetInputConnection(lines->GetOutputPort());
     stripper->SetMaximumLength(100000);  // its limit; the default 1000 would cut long shores
     stripper->JoinContiguousSegmentsOn();
-    errors->observe(lines);
-    errors->observe(stripper);
     last = stripper.Get();
   } else {
     triangles->SetInputData(image);
@@ -233,12 +192,12 @@ vtkSmartPointer<vtkPolyData> contour(const IndicatorGrid& grid, int dimension, d
     triangles->ComputeScalarsOff();
     triangles->ComputeGradientsOff();
     triangles->ComputeNormalsOn();  // smooth shading in ParaView
-    errors->observe(triangles);
     last = triangles.Get();
   }
+  io::VtkMessageScope messages;  // VTK's complaints (and the executive's notes) off stderr
   last->Update();
-  if (!errors->empty())
-    throw std::runtime_error("contouring the fluid indicator failed: " + errors->text(""));
+  if (messages.hasErrors())
+    throw std::runtime_error("contouring the fluid indicator failed: " + messages.reason(""));
   vtkSmartPointer<vtkPolyData> surface = last->GetOutput();
   if (dimension == 2) moveToXzPlane(surface);
   return surface;
@@ -250,26 +209,6 @@ void addTimeValue(vtkPolyData* data, double time) {
   timeValue->SetNumberOfValues(1);
   timeValue->SetValue(0, time);
   data->GetFieldData()->AddArray(timeValue);
-}
-
-// Binary appended VTK XML, built in memory and written via a temporary file and a rename so
-// that a crash never leaves half a file.
-void writePolyData(const fs::path& file, vtkPolyData* data) {
-  io::captureVtkErrors();
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  vtkNew<VtkErrorCollector> errors;
-  errors->observe(writer);
-  writer->SetInputData(data);
-  writer->WriteToOutputStringOn();
-  writer->SetHeaderTypeToUInt64();
-  writer->SetIdTypeToInt64();
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();  // raw bytes, no base64
-  writer->SetCompressorTypeToNone();
-  if (writer->Write() == 0 || !errors->empty())
-    throw InputError(fmt::format("cannot write '{}': {}", file.string(),
-                                 errors->text("the VTK writer failed without saying why")));
-  io::writeFileAtomically(file, writer->GetOutputString());
 }
 
 vtkSmartPointer<vtkPolyData> freeSurfacePolyData(const io::ParticleFileData& particles,
@@ -309,26 +248,6 @@ vtkSmartPointer<vtkPolyData> freeSurfacePolyData(const io::ParticleFileData& par
   data->GetPointData()->AddArray(id);
   data->GetPointData()->AddArray(divergence);
   return data;
-}
-
-// <dir>/<pvdName> listing <time>/<fileName> of every time folder under dir that holds one,
-// sorted by time: a run over part of the times keeps the others in the collection.
-void writeCollection(const fs::path& dir, const std::string& fileName, const std::string& pvdName) {
-  std::string text =
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      "  <Collection>\n";
-  for (const io::TimeDirectory& time : io::listTimeDirectories(dir)) {
-    std::error_code ec;
-    if (!fs::is_regular_file(dir / time.name / fileName, ec)) continue;
-    text +=
-        fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}/{}\"/>\n",
-                    time.value, time.name, fileName);
-  }
-  text +=
-      "  </Collection>\n"
-      "</VTKFile>\n";
-  io::writeFileAtomically(dir / pvdName, text);
 }
 
 void createDirectory(const fs::path& dir) {
@@ -542,7 +461,7 @@ void SurfaceExtract::execute(const io::ParticleFileData& particles) {
   const fs::path outputDir = context().caseDir / "postProcessing" / name();
   const fs::path timeDir = outputDir / io::timeName(particles.time, context().timePrecision);
   createDirectory(timeDir);
-  writePolyData(timeDir / "surface.vtp", surface);
+  io::writePolyData(timeDir / "surface.vtp", surface);
 
   std::string freeSurfaceSummary;
   if (settings_.freeSurface) {
@@ -551,13 +470,13 @@ void SurfaceExtract::execute(const io::ParticleFileData& particles) {
     const auto marked = std::count(marks.onSurface.begin(), marks.onSurface.end(), 1);
     const auto data = freeSurfacePolyData(particles, marks);
     addTimeValue(data, particles.time);
-    writePolyData(timeDir / "freeSurface.vtp", data);
+    io::writePolyData(timeDir / "freeSurface.vtp", data);
     freeSurfaceSummary = fmt::format("; {} of {} fluid particles on the free surface", marked,
                                      marks.particle.size());
   }
 
-  writeCollection(outputDir, "surface.vtp", "surface.pvd");
-  if (settings_.freeSurface) writeCollection(outputDir, "freeSurface.vtp", "freeSurface.pvd");
+  io::writeCollection(outputDir, "surface.vtp", "surface.pvd");
+  if (settings_.freeSurface) io::writeCollection(outputDir, "freeSurface.vtp", "freeSurface.pvd");
 
   const vtkIdType pieces =
       particles.dimension == 2 ? surface->GetNumberOfLines() : surface->GetNumberOfPolys();

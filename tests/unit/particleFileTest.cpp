@@ -390,12 +390,14 @@ TEST_F(ParticleFileTest, DamagedHeaderIsRefusedBeforeVtkSeesIt) {
 
 TEST_F(ParticleFileTest, ErrorsQuotingTheFileStayOneLine) {
   // Found by tests/fuzz/particleFileFuzz: an attribute value with a line break went into the
-  // message as it was. Control characters are escaped, and a long quote is cut.
+  // message as it was. Control characters are escaped, and a long quote is cut. (XML turns a
+  // line break typed in an attribute into a space; a character reference keeps it.)
   const std::string bytes = written(sampleParticles(3));
-  EXPECT_INPUT_ERROR(
-      readAsFile(replaceOnce(bytes, R"(Name="velocity" NumberOfComponents="3" format="appended")",
-                             "Name=\"velocity\" NumberOfComponents=\"3\" format=\"appen\nded\"")),
-      "corrupt or truncated VTK file", "point array 'velocity' has unknown format 'appen\\x0aded'");
+  EXPECT_INPUT_ERROR(readAsFile(replaceOnce(
+                         bytes, R"(Name="velocity" NumberOfComponents="3" format="appended")",
+                         "Name=\"velocity\" NumberOfComponents=\"3\" format=\"appen&#10;ded\"")),
+                     "corrupt or truncated VTK file",
+                     "point array 'velocity' has unknown format 'appen\\x0aded'");
   const std::string message = inputErrorOf([&] {
     readAsFile(replaceOnce(
         bytes, R"(Name="velocity" NumberOfComponents="3" format="appended")",
@@ -552,15 +554,52 @@ TEST_F(ParticleFileTest, BadFieldDataIsRefused) {
 }
 
 TEST_F(ParticleFileTest, VtkErrorsDoNotReachStderr) {
-  const std::string bytes = written(sampleParticles(20));
-  // A header VTK's XML parser rejects (our check lets an unknown attribute through).
-  const std::string damaged = replaceOnce(bytes, R"(Name="mass")", R"(Name="m&ss")");
+  // A value VTK's ascii reader cannot parse (the structure check only counts the values).
+  const std::string ascii = written(sampleParticles(20), {.binary = false});
+  const std::size_t mass = ascii.find('>', ascii.find(R"(Name="mass")")) + 1;
+  const std::size_t value = ascii.find_first_not_of(" \n", mass);
+  const std::string damaged =
+      ascii.substr(0, value) + "x" + ascii.substr(ascii.find_first_of(" \n", value));
   testing::internal::CaptureStderr();
   const std::string message = inputErrorOf([&] { readAsFile(damaged); });
   const std::string stderrText = testing::internal::GetCapturedStderr();
-  EXPECT_NE(message.find("corrupt or truncated VTK file (Error parsing XML"), std::string::npos)
+  EXPECT_NE(message.find("corrupt or truncated VTK file (Cannot read point data array \"mass\""),
+            std::string::npos)
       << message;
   EXPECT_EQ(stderrText, "");
+}
+
+TEST_F(ParticleFileTest, MalformedXmlIsRefusedByTheXmlParser) {
+  // expat reads the header: what is not well-formed XML never reaches VTK's reader.
+  const std::string bytes = written(sampleParticles(20));
+  EXPECT_INPUT_ERROR(readAsFile(replaceOnce(bytes, R"(Name="mass")", R"(Name="m&ss")")),
+                     "particles.vtp", "corrupt or truncated VTK file (malformed XML at line",
+                     "not well-formed (invalid token)");
+  EXPECT_INPUT_ERROR(readAsFile(replaceOnce(bytes, R"(Name="mass")", R"(Name="mass" Name="m")")),
+                     "corrupt or truncated VTK file (malformed XML", "duplicate attribute");
+  const std::string ascii = written(sampleParticles(20), {.binary = false});
+  EXPECT_INPUT_ERROR(readAsFile(ascii + "<VTKFile></VTKFile>\n"), "corrupt or truncated VTK file",
+                     "junk after document element");
+}
+
+TEST_F(ParticleFileTest, DoctypeEntitiesAndCdataAreRefused) {
+  // Entity expansion is how XML parsers get hurt ("billion laughs"); VTK never writes any.
+  const std::string bytes = written(sampleParticles(10));
+  const std::string declaration = "<?xml version=\"1.0\"?>\n";
+  EXPECT_INPUT_ERROR(
+      readAsFile(declaration +
+                 "<!DOCTYPE VTKFile [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;\">]>\n" +
+                 bytes),
+      "particles.vtp", "corrupt or truncated VTK file", "DOCTYPE declarations are not allowed");
+  EXPECT_INPUT_ERROR(
+      readAsFile(declaration + "<!DOCTYPE VTKFile SYSTEM \"/etc/passwd\">\n" + bytes),
+      "DOCTYPE declarations are not allowed");
+  EXPECT_INPUT_ERROR(readAsFile(replaceOnce(bytes, R"(Name="mass")", R"(Name="&a;")")),
+                     "corrupt or truncated VTK file", "undefined entity");
+  const std::string ascii = written(sampleParticles(10), {.binary = false});
+  const std::size_t mass = ascii.find('>', ascii.find(R"(Name="mass")")) + 1;
+  EXPECT_INPUT_ERROR(readAsFile(ascii.substr(0, mass) + "<![CDATA[ ]]>" + ascii.substr(mass)),
+                     "corrupt or truncated VTK file", "CDATA sections are not allowed");
 }
 
 // ------------------------------------------------------------------------------------------

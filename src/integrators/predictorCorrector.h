@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "models/interaction.h"
 #include "models/motion.h"
+#include "models/rates.h"
 #include "particles/particleSet.h"
 
 namespace sph {

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <limits>
 
-#include "models/interaction.h"
+#include "models/pairState.h"
+#include "models/rates.h"
+#include "particles/particleSet.h"
 
 namespace sph {
 

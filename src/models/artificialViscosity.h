@@ -15,14 +15,15 @@ struct ArtificialViscosity {
 
   double mu(double vDotX, double r2) const { return h * vDotX / (r2 + eta2); }
 
+  // Pi_ij from mu_ij, c_i + c_j and 1/rhobar_ij, as the pair loop has them (models/pairTerms.h
+  // applies it to approaching pairs only).
+  double term(double mu, double soundSpeedSum, double inverseRhoMean) const {
+    return (-alpha * 0.5 * soundSpeedSum * mu + beta * mu * mu) * inverseRhoMean;
+  }
+
   // Pi_ij for an approaching pair; callers only call it when vDotX < 0.
   double pi(double vDotX, double r2, double cMean, double rhoMean) const {
-    return piInverseDensity(vDotX, r2, cMean, 1.0 / rhoMean);
-  }
-  // The same with 1/rhobar, which the pair loop has already.
-  double piInverseDensity(double vDotX, double r2, double cMean, double inverseRhoMean) const {
-    const double m = mu(vDotX, r2);
-    return (-alpha * cMean * m + beta * m * m) * inverseRhoMean;
+    return term(mu(vDotX, r2), 2.0 * cMean, 1.0 / rhoMean);
   }
 };
 

@@ -23,10 +23,11 @@
 #include <vector>
 
 #include "core/exactSum.h"
-#include "kernels/kernels.h"
+#include "kernels/withKernel.h"
 #include "models/artificialViscosity.h"
-#include "models/interaction.h"
 #include "models/modelSettings.h"
+#include "models/pairState.h"
+#include "models/pairTerms.h"
 #include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
 
@@ -61,19 +62,15 @@ double movingBoundaryPower(const std::vector<PairState<Dim>>& state, const std::
         const double F = kernel.gradFactor(std::sqrt(r2));  // grad_i W_ij = x_ij F
         const Vec<Dim> vij = pi.velocity - pj.velocity;
         const double vDotX = vij.dot(xij);
-        const double invRhoMean = 2.0 / (pi.density + pj.density);
-        double pressureTerm = pi.pressureOverRho2 + pj.pressureOverRho2;
-        if constexpr (Viscosity == ViscosityModel::artificial) {
-          if (vDotX < 0.0) {
-            pressureTerm +=
-                av.piInverseDensity(vDotX, r2, 0.5 * (pi.soundSpeed + pj.soundSpeed), invRhoMean);
-          }
-        }
+        const double invRhoMean = pairTerms::inverseMeanDensity(pi, pj);
+        const double momentum =
+            pairTerms::momentum<Viscosity>(pi, pj, av, vDotX, av.mu(vDotX, r2), invRhoMean);
         const double mm = pi.mass * pj.mass;
-        double power = -mm * pressureTerm * F * xij.dot(pj.velocity);  // f_ij . v_j
+        // f_ij . v_j
+        double power = pairTerms::pressureForce(-mm, momentum, F) * xij.dot(pj.velocity);
         if constexpr (Viscosity == ViscosityModel::laminar) {
-          const double laplacian = r2 * F / (r2 + av.eta2);
-          power += mm * 2.0 * coeff.nu * invRhoMean * laplacian * vij.dot(pj.velocity);
+          const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
+          power += pairTerms::laminar(mm, coeff.nu, invRhoMean, laplacian) * vij.dot(pj.velocity);
         }
         powerOfJ += power;
       }
@@ -94,7 +91,7 @@ class BoundaryPower {
       : moving_(
             static_cast<std::size_t>(std::count(kind.begin(), kind.end(), Kind::movingBoundary))) {
     if (moving_ == 0) return;
-    auto byViscosity = [&]<typename Kernel>() -> Function {
+    function_ = withKernelType<Dim>(models.kernel, [&]<typename Kernel>() -> Function {
       switch (models.viscosity) {
         case ViscosityModel::artificial:
           return &movingBoundaryPower<Dim, Kernel, ViscosityModel::artificial>;
@@ -103,10 +100,7 @@ class BoundaryPower {
         case ViscosityModel::none: break;
       }
       return &movingBoundaryPower<Dim, Kernel, ViscosityModel::none>;
-    };
-    function_ = models.kernel == KernelType::wendlandC2
-                    ? byViscosity.template operator()<WendlandC2<Dim>>()
-                    : byViscosity.template operator()<CubicSpline<Dim>>();
+    });
   }
 
   bool active() const { return function_ != nullptr; }

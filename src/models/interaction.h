@@ -3,85 +3,31 @@
 // the pressure gradient and (optionally) Monaghan's artificial viscosity or laminar viscosity,
 // XSPH, and the pair quantity that limits the time step. It gathers: each particle sums over
 // its own neighbour list and writes only its own rates, so threads never write to the same
-// particle, and the sum order (by neighbour id) is fixed.
+// particle, and the sum order (by neighbour id) is fixed. The pair terms themselves are
+// models/pairTerms.h.
 //
 // The loop is a template over dimension, kernel and the on/off models; selectRates() picks
-// the instantiation once per run, so an inactive model is not even compiled into the loop.
-// The instantiations live in interaction<Dim>D<Kernel>.cpp, one file per dimension and kernel
-// so that they compile in parallel.
+// the instantiation once per run from the table of compiled combinations (ratesTable.h, built
+// from the lists of models/compiledModels.h), so an inactive model is not even compiled into
+// the loop. The instantiations live in interaction<Dim>D<Kernel>.cpp, one file per dimension
+// and kernel so that they compile in parallel.
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <vector>
 
 #include "core/vector.h"
-#include "core/errors.h"
 #include "kernels/kernels.h"
+#include "kernels/withKernel.h"
 #include "models/artificialViscosity.h"
 #include "models/compiledModels.h"
 #include "models/modelSettings.h"
-#include "models/tait.h"
+#include "models/pairState.h"
+#include "models/pairTerms.h"
+#include "models/rates.h"
 #include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
 
 namespace sph {
-
-// What a neighbour contributes, packed per particle so that one gather brings all of it.
-template <int Dim>
-struct PairState {
-  Vec<Dim> position;
-  Vec<Dim> velocity;
-  double density;
-  double mass;
-  double pressureOverRho2;  // P / rho^2
-  double soundSpeed;
-};
-
-// What one evaluation produces, per particle.
-template <int Dim>
-struct Rates {
-  std::vector<Vec<Dim>> acceleration;  // dv/dt (fluid; zero for boundaries)
-  std::vector<Vec<Dim>> xsph;          // XSPH velocity correction (fluid); empty if XSPH is off
-  std::vector<double> densityRate;     // drho/dt
-  std::vector<double> maxMu;           // max_j |h v_ij.x_ij / (r^2 + 0.01 h^2)|, for the time step
-
-  void resize(std::size_t n, bool withXsph) {
-    acceleration.resize(n);
-    xsph.resize(withXsph ? n : 0);
-    densityRate.resize(n);
-    maxMu.resize(n);
-  }
-};
-
-struct InteractionCoefficients {
-  double h;
-  double alpha, beta;  // artificial viscosity
-  double xsphEpsilon;
-  double nu = 0.0;               // laminar viscosity: kinematic viscosity (m^2/s)
-  double diffusion = 0.0;        // density diffusion: delta h c0
-  double hydrostatic = 0.0;      // Fourtakas: rho0 / c0^2, the hydrostatic density per pressure
-};
-
-// Packs the state an evaluation is taken at (current or predicted) for the pair loop.
-template <int Dim>
-void packState(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
-               const std::vector<double>& rho, const ParticleSet<Dim>& p, const Tait& eos,
-               std::vector<PairState<Dim>>& out) {
-  const long n = static_cast<long>(x.size());
-  out.resize(x.size());
-#pragma omp parallel for schedule(static)
-  for (long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    const double r = rho[i];
-    PairState<Dim>& s = out[i];
-    s.position = x[i];
-    s.velocity = v[i];
-    s.density = r;
-    s.mass = p.mass[i];
-    s.pressureOverRho2 = eos.pressure(r) / (r * r);
-    s.soundSpeed = eos.soundSpeed(r);
-  }
-}
 
 template <int Dim>
 using RatesFunction = void (*)(const std::vector<PairState<Dim>>&, const std::vector<Kind>&,
@@ -115,7 +61,7 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
         const double r2 = xij.squaredNorm();
         const double F = kernel.gradFactor(std::sqrt(r2));  // 0 beyond the support
         const double vDotX = (pi.velocity - pj.velocity).dot(xij);
-        drho += pj.mass * vDotX * F;
+        drho += pairTerms::continuity(pj.mass, vDotX, F);
         // Only pairs within the support limit the step (the list also holds the skin).
         maxMu = std::max(maxMu, r2 < kernel.support2 ? std::abs(av.mu(vDotX, r2)) : 0.0);
       }
@@ -138,26 +84,16 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
       const Vec<Dim> vij = pi.velocity - pj.velocity;
       const double vDotX = vij.dot(xij);
-      drho += pj.mass * vDotX * F;
+      drho += pairTerms::continuity(pj.mass, vDotX, F);
       const double mu = av.mu(vDotX, r2);
       maxMu = std::max(maxMu, std::abs(mu));
-      const double invRhoMean = 2.0 / (pi.density + pj.density);
-      double pressureTerm = pi.pressureOverRho2 + pj.pressureOverRho2;
-      if constexpr (Viscosity == ViscosityModel::artificial) {
-        // Monaghan's term acts on approaching pairs only; a select, not a branch.
-        const double viscous =
-            (-av.alpha * 0.5 * (pi.soundSpeed + pj.soundSpeed) * mu + av.beta * mu * mu) *
-            invRhoMean;
-        pressureTerm += vDotX < 0.0 ? viscous : 0.0;
-      }
-      acc -= (pj.mass * pressureTerm * F) * xij;
-      // x_ij . grad_i W_ij / (r^2 + eta^2) = r^2 F / (r^2 + 0.01 h^2): the Laplacian's weight,
-      // shared by laminar viscosity and density diffusion.
-      [[maybe_unused]] const double laplacian = r2 * F / (r2 + av.eta2);
+      const double invRhoMean = pairTerms::inverseMeanDensity(pi, pj);
+      const double momentum = pairTerms::momentum<Viscosity>(pi, pj, av, vDotX, mu, invRhoMean);
+      acc -= pairTerms::pressureForce(pj.mass, momentum, F) * xij;
+      [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
       if constexpr (Viscosity == ViscosityModel::laminar) {
-        // Lo & Shao (2002): m_j 4 nu x_ij.grad W / ((rho_i + rho_j)(r^2 + eta^2)) v_ij, with
-        // boundary neighbours too (no slip on walls moving with their prescribed velocity).
-        acc += (pj.mass * 2.0 * coeff.nu * invRhoMean * laplacian) * vij;
+        // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
+        acc += pairTerms::laminar(pj.mass, coeff.nu, invRhoMean, laplacian) * vij;
       }
       if constexpr (Diffusion != DensityDiffusion::none) {
         // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
@@ -188,21 +124,17 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
   }
 }
 
-// The instantiation for a set of models with one kernel (defined in interactionRates.h,
-// instantiated in interaction<Dim>D<Kernel>.cpp).
+// The instantiation for the models of s with one kernel: the table of every compiled
+// combination (defined in ratesTable.h, instantiated in interaction<Dim>D<Kernel>.cpp).
 template <int Dim, typename Kernel>
 RatesFunction<Dim> selectRatesFor(const ModelSettings& s);
 
-// The instantiation for a set of models, chosen once per run.
+// The instantiation for the kernel and models of a run, chosen once per run.
 template <int Dim>
 RatesFunction<Dim> selectRates(const ModelSettings& s) {
-  if ((s.viscosity == ViscosityModel::artificial && !compiled::artificialViscosity) ||
-      (s.xsph != XsphMode::off && !compiled::xsph)) {
-    throw InputError(std::string("this build was compiled without ") + compiled::removedModel +
-                     " (a model-removed benchmark build); switch it off in system/sphSchemes");
-  }
-  return s.kernel == KernelType::wendlandC2 ? selectRatesFor<Dim, WendlandC2<Dim>>(s)
-                                            : selectRatesFor<Dim, CubicSpline<Dim>>(s);
+  compiled::requireCompiled(s);  // this build's models (a model-removed benchmark build)
+  return withKernelType<Dim>(s.kernel,
+                             [&]<typename Kernel>() { return selectRatesFor<Dim, Kernel>(s); });
 }
 
 extern template RatesFunction<2> selectRatesFor<2, CubicSpline<2>>(const ModelSettings&);

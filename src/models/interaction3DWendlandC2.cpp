@@ -1,6 +1,6 @@
 // The 3D wendlandC2 instantiations of the interaction loop (one file per dimension and kernel,
 // so that they compile in parallel).
-#include "models/interactionRates.h"
+#include "models/ratesTable.h"
 
 namespace sph {
 

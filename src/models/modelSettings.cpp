@@ -11,7 +11,7 @@ ModelSettings readModelSettings(const Dictionary& dict) {
   s.kernel = dict.word("kernel", "cubicSpline", kernelNames()) == "wendlandC2"
                  ? KernelType::wendlandC2
                  : KernelType::cubicSpline;
-  s.hdx = dict.scalar("hdx", 1.3, Bounds::closed(0.5, 4.0));
+  s.hdx = dict.scalar("hdx", defaultHdx, Bounds::closed(0.5, 4.0));
   s.timeScheme = dict.word("timeScheme", "predictorCorrector", {"predictorCorrector", "symplectic"}) ==
                          "symplectic"
                      ? TimeScheme::symplectic

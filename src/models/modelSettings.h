@@ -16,9 +16,13 @@ enum class TimeScheme { predictorCorrector, symplectic };
 // Molteni & Colagrossi (2009); Fourtakas et al. (2019) with the hydrostatic part taken out.
 enum class DensityDiffusion { none, molteniColagrossi, fourtakas };
 
+// h = hdx dx by default, in both dimensions (doc/design.md section 4.2); post-processing
+// interpolates with it too where a case has no system/sphSchemes.
+inline constexpr double defaultHdx = 1.3;
+
 struct ModelSettings {
   KernelType kernel = KernelType::cubicSpline;
-  double hdx = 1.3;  // h = hdx dx
+  double hdx = defaultHdx;  // h = hdx dx
   TimeScheme timeScheme = TimeScheme::predictorCorrector;
 
   ViscosityModel viscosity = ViscosityModel::artificial;

@@ -6,6 +6,7 @@
 #include "core/vector.h"
 #include "core/errors.h"
 #include "kernels/kernels.h"
+#include "kernels/withKernel.h"
 #include "models/compiledModels.h"
 #include "models/modelSettings.h"
 #include "neighbours/neighbourList.h"
@@ -55,8 +56,9 @@ ShepardFunction<Dim> selectShepard(const ModelSettings& s) {
     }
     return nullptr;
   }
-  return s.kernel == KernelType::wendlandC2 ? &shepardFilter<Dim, WendlandC2<Dim>>
-                                            : &shepardFilter<Dim, CubicSpline<Dim>>;
+  return withKernelType<Dim>(s.kernel, []<typename Kernel>() -> ShepardFunction<Dim> {
+    return &shepardFilter<Dim, Kernel>;
+  });
 }
 
 }  // namespace sph

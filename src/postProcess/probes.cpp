@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/log.h"
 #include "core/vector.h"
+#include "kernels/withKernel.h"
 #include "models/modelSettings.h"
 
 namespace fs = std::filesystem;

@@ -33,6 +33,7 @@
 #include "core/log.h"
 #include "core/vector.h"
 #include "io/timeDirectories.h"
+#include "kernels/withKernel.h"
 #include "models/modelSettings.h"
 #include "neighbours/cellList.h"
 #include "postProcess/sphInterpolation.h"
@@ -460,11 +461,7 @@ SurfaceMesh contourIndicator(const IndicatorGrid& grid, int dimension, double is
 FreeSurfaceMarks markFreeSurface(const io::ParticleFileData& particles, KernelType kernel, double h,
                                  double threshold) {
   return withKernel(kernel, particles.dimension, h, [&](const auto& w) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(w)>, CubicSpline<2>> ||
-                  std::is_same_v<std::decay_t<decltype(w)>, WendlandC2<2>>)
-      return markFreeSurfaceWith<2>(particles, w, threshold);
-    else
-      return markFreeSurfaceWith<3>(particles, w, threshold);
+    return markFreeSurfaceWith<std::decay_t<decltype(w)>::dimension>(particles, w, threshold);
   });
 }
 
@@ -495,9 +492,7 @@ SurfaceExtract::SurfaceExtract(const Dictionary& dict, const FunctionObjectConte
                   settings_.cellSize ? "" : " (default 0.5 dx)");
 
   // The run's kernel and h, so that the indicator is the solver's own interpolation.
-  const SphInterpolation interpolation = readInterpolation(context.caseDir);
-  settings_.kernel = interpolation.kernel;
-  settings_.hdx = interpolation.hdx;
+  settings_.interpolation = readInterpolation(context.caseDir);
 }
 
 void SurfaceExtract::check(const io::ParticleFileData& particles) const {
@@ -519,8 +514,8 @@ void SurfaceExtract::execute(const io::ParticleFileData& particles) {
     throw InputError(fmt::format("{}: the particles' spacing dx is {}: expected a positive value",
                                  name(), particles.dx));
   IndicatorSettings indicator;
-  indicator.kernel = settings_.kernel;
-  indicator.h = settings_.hdx * particles.dx;
+  indicator.kernel = settings_.interpolation.kernel;
+  indicator.h = settings_.interpolation.hdx * particles.dx;
   indicator.cellSize = settings_.cellSize.value_or(defaultCellSizeInDx * particles.dx);
   indicator.includeBoundary = settings_.includeBoundary;
   const double threshold =
@@ -528,8 +523,9 @@ void SurfaceExtract::execute(const io::ParticleFileData& particles) {
   if (!described_) {
     log::info(
         "{}: {} kernel, h = {:.6g} m ({} dx); cellSize {:.6g} m{}; isoValue {}{}", name(),
-        kernelNames()[static_cast<int>(indicator.kernel)], indicator.h, settings_.hdx,
-        indicator.cellSize, settings_.cellSize ? "" : " (default: 0.5 dx)", settings_.isoValue,
+        kernelNames()[static_cast<int>(indicator.kernel)], indicator.h,
+        settings_.interpolation.hdx, indicator.cellSize,
+        settings_.cellSize ? "" : " (default: 0.5 dx)", settings_.isoValue,
         settings_.freeSurface ? fmt::format("; free surface where div r < {}", threshold) : "");
     described_ = true;
   }

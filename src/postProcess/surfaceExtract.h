@@ -21,6 +21,7 @@
 #include "io/particleFile.h"
 #include "kernels/kernels.h"
 #include "postProcess/functionObject.h"
+#include "postProcess/sphInterpolation.h"
 
 namespace sph::postProcess {
 
@@ -93,9 +94,8 @@ struct SurfaceExtractSettings {
   double isoValue = 0.5;
   bool includeBoundary = false;
   bool freeSurface = false;
-  std::optional<double> freeSurfaceThreshold;   // unset: by dimension
-  KernelType kernel = KernelType::cubicSpline;  // from system/sphSchemes
-  double hdx = 1.3;
+  std::optional<double> freeSurfaceThreshold;  // unset: by dimension
+  SphInterpolation interpolation;              // kernel and hdx from system/sphSchemes
 };
 
 class SurfaceExtract : public FunctionObject {

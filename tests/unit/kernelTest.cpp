@@ -1,6 +1,7 @@
 // Unit tests of the smoothing kernels (src/kernels/kernels.h): normalisation, consistency of
 // gradFactor with W, antisymmetry of the pair gradient, continuity and compact support, and the
-// accuracy of SPH interpolation of a linear field on a regular lattice.
+// accuracy of SPH interpolation of a linear field on a regular lattice; and the one dispatch from
+// a KernelType to its kernel (src/kernels/withKernel.h).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,10 +10,12 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/vector.h"
 #include "kernels/kernels.h"
+#include "kernels/withKernel.h"
 
 namespace {
 
@@ -338,6 +341,29 @@ TYPED_TEST(KernelTest, LatticeInterpolationImprovesWithWiderKernel) {
     EXPECT_NEAR(s.interpolant, fx, 1.5e-3 * std::abs(fx)) << "x = " << x.transpose();
     EXPECT_NEAR((s.gradient - b).norm(), 0.0, 2.5e-3 * b.norm()) << "x = " << x.transpose();
   }
+}
+
+// The one dispatch from a KernelType to a kernel class (kernels/withKernel.h): every type and
+// dimension gives its own class, and withKernel's object has the smoothing length asked for.
+TEST(WithKernel, EveryTypeAndDimensionGivesItsKernel) {
+  for (const sph::KernelType type : {sph::KernelType::cubicSpline, sph::KernelType::wendlandC2}) {
+    const std::string name = sph::kernelNames()[static_cast<int>(type)];
+    EXPECT_EQ(sph::withKernelType<2>(type, []<class K>() { return std::string(K::name); }), name);
+    EXPECT_EQ(sph::withKernelType<3>(type, []<class K>() { return K::dimension; }), 3);
+    for (const int dimension : {2, 3}) {
+      const auto [kernelName, kernelDimension, h] =
+          sph::withKernel(type, dimension, 0.013, [](const auto& kernel) {
+            return std::tuple{std::string(kernel.name), kernel.dimension, kernel.h};
+          });
+      EXPECT_EQ(kernelName, name);
+      EXPECT_EQ(kernelDimension, dimension);
+      EXPECT_EQ(h, 0.013);
+    }
+  }
+  // The values are the kernel's own: the same W as the class made directly.
+  EXPECT_EQ(sph::withKernel(sph::KernelType::wendlandC2, 3, 0.02,
+                            [](const auto& kernel) { return kernel.W(0.017); }),
+            WendlandC2<3>(0.02).W(0.017));
 }
 
 }  // namespace

@@ -481,14 +481,14 @@ TEST(SurfaceExtract, ReadsTheKernelOfTheCase) {
   const auto dict = Dictionary::parse("{}", "surfaceExtractDict");
   {
     const SurfaceExtract object(dict, {testCase.dir(), "surfaceExtract", 6});
-    EXPECT_EQ(object.settings().kernel, KernelType::cubicSpline);  // no sphSchemes
-    EXPECT_EQ(object.settings().hdx, 1.3);
+    EXPECT_EQ(object.settings().interpolation.kernel, KernelType::cubicSpline);  // no sphSchemes
+    EXPECT_EQ(object.settings().interpolation.hdx, 1.3);
   }
   std::ofstream(testCase.dir() / "system" / "sphSchemes") << "kernel: wendlandC2\nhdx: 1.5\n";
   {
     const SurfaceExtract object(dict, {testCase.dir(), "surfaceExtract", 6});
-    EXPECT_EQ(object.settings().kernel, KernelType::wendlandC2);
-    EXPECT_EQ(object.settings().hdx, 1.5);
+    EXPECT_EQ(object.settings().interpolation.kernel, KernelType::wendlandC2);
+    EXPECT_EQ(object.settings().interpolation.hdx, 1.5);
   }
   std::ofstream(testCase.dir() / "system" / "sphSchemes") << "kernel: quintic\n";
   try {

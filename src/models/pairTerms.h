@@ -1,0 +1,70 @@
+#pragma once
+// The pair terms of the momentum and continuity equations (doc/design.md section 4.1), written
+// once for the interaction loop (models/interaction.h) and for the power of the moving
+// boundaries (models/boundaryPower.h), which must agree with it term by term. Each is a small
+// inline function that the loops inline: no call, no branch (the artificial viscosity is a
+// select); the operations are in the order the loop has always evaluated them, which sets the
+// last bits of every result.
+#include "models/artificialViscosity.h"
+#include "models/modelSettings.h"
+#include "models/pairState.h"
+
+namespace sph {
+
+// The coefficients of one evaluation of the pair terms.
+struct InteractionCoefficients {
+  double h;
+  double alpha, beta;  // artificial viscosity
+  double xsphEpsilon;
+  double nu = 0.0;           // laminar viscosity: kinematic viscosity (m^2/s)
+  double diffusion = 0.0;    // density diffusion: delta h c0
+  double hydrostatic = 0.0;  // Fourtakas: rho0 / c0^2, the hydrostatic density per pressure
+};
+
+namespace pairTerms {
+
+// Continuity: m_j v_ij . grad_i W_ij = m_j (v_ij . x_ij) F.
+inline double continuity(double massJ, double vDotX, double F) {
+  return massJ * vDotX * F;
+}
+
+// 1 / rhobar_ij = 2 / (rho_i + rho_j).
+template <int Dim>
+double inverseMeanDensity(const PairState<Dim>& pi, const PairState<Dim>& pj) {
+  return 2.0 / (pi.density + pj.density);
+}
+
+// The momentum equation's bracket P_i/rho_i^2 + P_j/rho_j^2 (+ Pi_ij with artificial viscosity,
+// on approaching pairs only: a select, not a branch); mu = av.mu(vDotX, r2).
+template <ViscosityModel Viscosity, int Dim>
+double momentum(const PairState<Dim>& pi, const PairState<Dim>& pj, const ArtificialViscosity& av,
+                double vDotX, double mu, double inverseRhoMean) {
+  double term = pi.pressureOverRho2 + pj.pressureOverRho2;
+  if constexpr (Viscosity == ViscosityModel::artificial) {
+    const double viscous = av.term(mu, pi.soundSpeed + pj.soundSpeed, inverseRhoMean);
+    term += vDotX < 0.0 ? viscous : 0.0;
+  }
+  return term;
+}
+
+// The pressure (and artificial viscosity) force per unit of x_ij, mass momentum F: with mass
+// m_j the acceleration of i is -(...) x_ij, with m_i m_j the pair force f_ij = -(...) x_ij.
+inline double pressureForce(double mass, double momentumTerm, double F) {
+  return mass * momentumTerm * F;
+}
+
+// x_ij . grad_i W_ij / (r^2 + eta^2) = r^2 F / (r^2 + 0.01 h^2): the Laplacian's weight, shared
+// by laminar viscosity and density diffusion.
+inline double laplacian(double r2, double F, double eta2) {
+  return r2 * F / (r2 + eta2);
+}
+
+// Lo & Shao (2002): the laminar force per unit of v_ij, mass 4 nu / (rho_i + rho_j) x_ij.grad W
+// / (r^2 + eta^2) (mass m_j for dv_i/dt, m_i m_j for the pair force).
+inline double laminar(double mass, double nu, double inverseRhoMean, double laplacianWeight) {
+  return mass * 2.0 * nu * inverseRhoMean * laplacianWeight;
+}
+
+}  // namespace pairTerms
+
+}  // namespace sph

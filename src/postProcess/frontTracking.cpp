@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <unordered_map>
 #include <utility>
+
+#include "core/vector.h"
+#include "neighbours/cellList.h"
 
 namespace sph::postProcess {
 
@@ -34,34 +36,16 @@ std::vector<int> fluidBodies(const io::ParticleFileData& p, double linkLength) {
   for (std::size_t i = 0; i < n; ++i) {
     if (p.kind[i] == 0) fluid.push_back(i);
   }
-  // Hash fluid particles into cells of the link length; links only join adjacent cells.
-  auto cellOf = [&](std::size_t i) {
-    std::array<long, 3> c;
-    for (int a = 0; a < 3; ++a) c[a] = static_cast<long>(std::floor(p.position[i][a] / linkLength));
-    return c;
-  };
-  std::map<std::array<long, 3>, std::vector<std::size_t>> cells;
-  for (std::size_t k = 0; k < fluid.size(); ++k) cells[cellOf(fluid[k])].push_back(k);
+  // Links join fluid particles closer than the link length: the neighbours in a cell list.
+  std::vector<Vec<3>> position;
+  position.reserve(fluid.size());
+  for (const std::size_t i : fluid) position.push_back(fromXyz<3>(p.position[i]));
+  const CellList<3> cells = CellList<3>::around(position, linkLength);
   UnionFind sets(fluid.size());
-  const double link2 = linkLength * linkLength;
-  for (const auto& [c, members] : cells) {
-    for (long dz = -1; dz <= 1; ++dz)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dx = -1; dx <= 1; ++dx) {
-          auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == cells.end()) continue;
-          for (std::size_t a : members) {
-            for (std::size_t b : it->second) {
-              if (b <= a) continue;
-              double d2 = 0.0;
-              for (int ax = 0; ax < 3; ++ax) {
-                const double d = p.position[fluid[a]][ax] - p.position[fluid[b]][ax];
-                d2 += d * d;
-              }
-              if (d2 < link2) sets.join(a, b);
-            }
-          }
-        }
+  for (std::size_t a = 0; a < fluid.size(); ++a) {
+    cells.forEachNeighbour(position, a, linkLength, [&](std::uint32_t b, double) {
+      if (b > a) sets.join(a, b);
+    });
   }
   // Number the bodies by size, largest first (ties: smallest root first).
   std::unordered_map<std::size_t, std::size_t> size;

@@ -4,13 +4,15 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <map>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "core/errors.h"
 #include "core/log.h"
+#include "core/vector.h"
 #include "models/fluidProperties.h"
+#include "neighbours/cellList.h"
 #include "postProcess/probes.h"
 
 namespace fs = std::filesystem;
@@ -28,14 +30,30 @@ constexpr double defaultWallMarginH = 2.0;
 constexpr int defaultStationsPerAxis = 5;
 
 // Whether a point lies closer than `margin` to any boundary particle: the boundary particles
-// bucketed in cells at least `margin` wide, so that only the 3^3 cells around a point count.
+// (with their periodic images) binned once in cells at least `margin` wide.
 class BoundaryProximity {
  public:
   BoundaryProximity(const io::ParticleFileData& particles, double margin, double cellSize)
-      : margin2_(margin * margin), cell_(cellSize) {
-    if (!(margin > 0)) return;
-    std::vector<int> periodic;  // on a periodic axis a wall near one end is near the other too:
-    for (int a = 0; a < 3; ++a) {  // its images within the margin of the seam count
+      : margin_(margin),
+        position_(boundaryPoints(particles, margin)),
+        cells_(CellList<3>::around(position_, cellSize)) {}
+
+  bool near(const io::Vec3& x) const {
+    bool found = false;
+    cells_.forEachNeighbour(position_, fromXyz<3>(x), margin_,
+                            [&](std::uint32_t, double) { found = true; });
+    return found;
+  }
+
+ private:
+  // The boundary particles; on a periodic axis a wall near one end is near the other too: its
+  // images within the margin of the seam count. None without a margin.
+  static std::vector<Vec<3>> boundaryPoints(const io::ParticleFileData& particles,
+                                            double margin) {
+    std::vector<Vec<3>> points;
+    if (!(margin > 0)) return points;
+    std::vector<int> periodic;
+    for (int a = 0; a < 3; ++a) {
       if (particles.periodic[a]) periodic.push_back(a);
     }
     int shifts = 1;  // every combination of -1, 0, +1 periods over those axes
@@ -51,43 +69,15 @@ class BoundaryProximity {
           x[a] += (c % 3 == 1 ? 1.0 : c % 3 == 2 ? -1.0 : 0.0) * (hi - lo);
           near = near && (code == 0 || (x[a] > lo - margin && x[a] < hi + margin));
         }
-        if (near) cells_[cellOf(x)].push_back(x);
+        if (near) points.push_back(fromXyz<3>(x));
       }
     }
+    return points;
   }
 
-  bool near(const io::Vec3& x) const {
-    if (cells_.empty()) return false;
-    const auto c = cellOf(x);
-    std::array<long, 3> n{};
-    for (n[0] = c[0] - 1; n[0] <= c[0] + 1; ++n[0]) {
-      for (n[1] = c[1] - 1; n[1] <= c[1] + 1; ++n[1]) {
-        for (n[2] = c[2] - 1; n[2] <= c[2] + 1; ++n[2]) {
-          const auto at = cells_.find(n);
-          if (at == cells_.end()) continue;
-          for (const io::Vec3& b : at->second) {
-            double r2 = 0;
-            for (int d = 0; d < 3; ++d) r2 += (x[d] - b[d]) * (x[d] - b[d]);
-            if (r2 < margin2_) return true;
-          }
-        }
-      }
-    }
-    return false;
-  }
-
- private:
-  std::array<long, 3> cellOf(const io::Vec3& x) const {
-    std::array<long, 3> c{};
-    // Clamped: a point far outside (a splash) must not overflow the cell index.
-    for (int d = 0; d < 3; ++d)
-      c[d] = static_cast<long>(std::clamp(std::floor(x[d] / cell_), -1e15, 1e15));
-    return c;
-  }
-
-  double margin2_;
-  double cell_;
-  std::map<std::array<long, 3>, std::vector<io::Vec3>> cells_;
+  double margin_;
+  std::vector<Vec<3>> position_;
+  CellList<3> cells_;
 };
 
 std::string unitOfMass(int dimension) {

@@ -13,6 +13,7 @@
 #include "core/vector.h"
 #include "kernels/withKernel.h"
 #include "models/modelSettings.h"
+#include "neighbours/cellList.h"
 
 namespace fs = std::filesystem;
 
@@ -38,25 +39,67 @@ std::vector<std::vector<double>> readPointList(const Dictionary& dict, const std
 }
 
 // ---------------------------------------------------------------------------------------------
-// Fluid particles bucketed in a grid of cells at least one kernel support wide, so that the
-// neighbours of a point lie in its cell and the adjacent ones.
+// The fluid a probe samples: the fluid particles, then (on a periodic axis) their images.
 
+template <int Dim>
+struct SampledFluid {
+  std::vector<std::uint32_t> particle;  // particle index of each point
+  std::vector<Vec<Dim>> position;
+  std::vector<double> volume;  // m / rho
+};
+
+// On a periodic axis the water within a support of one end is also the neighbour of points at
+// the other: its images, shifted by the period (by both periods near a corner), are sampled
+// with it. They come after the particles, so sums away from the seam, and every sum of a case
+// without periodic axes, are the same as without images.
+template <int Dim>
+SampledFluid<Dim> sampledFluid(const io::ParticleFileData& particles, double support) {
+  SampledFluid<Dim> fluid;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.kind[i] != 0) continue;
+    fluid.particle.push_back(static_cast<std::uint32_t>(i));
+    fluid.position.push_back(fromXyz<Dim>(particles.position[i]));
+    fluid.volume.push_back(particles.mass[i] / particles.density[i]);
+  }
+  std::vector<int> axes;  // the periodic axes, as indices of Vec<Dim>
+  for (int d = 0; d < Dim; ++d) {
+    if (particles.periodic[Dim == 2 && d == 1 ? 2 : d]) axes.push_back(d);
+  }
+  if (axes.empty()) return fluid;
+  int shifts = 1;  // every combination of -1, 0, +1 periods over the axes
+  for (std::size_t a = 0; a < axes.size(); ++a) shifts *= 3;
+  const std::size_t count = fluid.position.size();
+  for (std::size_t j = 0; j < count; ++j) {
+    for (int code = 1; code < shifts; ++code) {  // code 0: no shift, the particle itself
+      Vec<Dim> x = fluid.position[j];
+      bool near = true;
+      for (int c = code, a = 0; a < static_cast<int>(axes.size()); ++a, c /= 3) {
+        const int d = axes[a], xyz = Dim == 2 && d == 1 ? 2 : d;
+        const double lo = particles.domainMin[xyz], hi = particles.domainMax[xyz];
+        x[d] += (c % 3 == 1 ? 1.0 : c % 3 == 2 ? -1.0 : 0.0) * (hi - lo);
+        near = near && x[d] > lo - support && x[d] < hi + support;
+      }
+      if (!near) continue;
+      fluid.particle.push_back(fluid.particle[j]);
+      fluid.position.push_back(x);
+      fluid.volume.push_back(fluid.volume[j]);
+    }
+  }
+  return fluid;
+}
+
+// The sampled fluid binned once in a cell list (cells at least one kernel support wide), so
+// that the neighbours of a point lie in its cell and the adjacent ones.
 template <int Dim, class Kernel>
 class FluidSampler {
  public:
   static constexpr int dimension = Dim;
 
   FluidSampler(const io::ParticleFileData& particles, const Kernel& kernel)
-      : particles_(particles), kernel_(kernel) {
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      if (particles.kind[i] != 0) continue;
-      fluid_.push_back(static_cast<std::uint32_t>(i));
-      position_.push_back(fromXyz<Dim>(particles.position[i]));
-      volume_.push_back(particles.mass[i] / particles.density[i]);
-    }
-    addPeriodicImages();
-    buildGrid();
-  }
+      : particles_(particles),
+        kernel_(kernel),
+        fluid_(sampledFluid<Dim>(particles, kernel.support)),
+        cells_(CellList<Dim>::around(fluid_.position, kernel.support)) {}
 
   // Shepard-normalised pressure and velocity at x; NaN without fluid within the support.
   ProbeValue interpolate(const Vec<Dim>& x) const {
@@ -64,8 +107,8 @@ class FluidSampler {
     double weight = 0, p = 0;
     io::Vec3 U{0, 0, 0};
     for (const auto& [j, w] : near_) {
-      const double vw = volume_[j] * w;
-      const std::uint32_t i = fluid_[j];
+      const double vw = fluid_.volume[j] * w;
+      const std::uint32_t i = fluid_.particle[j];
       weight += vw;
       p += particles_.pressure[i] * vw;
       for (int d = 0; d < 3; ++d) U[d] += particles_.velocity[i][d] * vw;
@@ -79,7 +122,7 @@ class FluidSampler {
   double indicator(const Vec<Dim>& x) const {
     gather(x);
     double c = 0;
-    for (const auto& [j, w] : near_) c += volume_[j] * w;
+    for (const auto& [j, w] : near_) c += fluid_.volume[j] * w;
     return c;
   }
 
@@ -110,149 +153,39 @@ class FluidSampler {
   }
 
  private:
-  // On a periodic axis the water within a support of one end is also the neighbour of points at
-  // the other: its images, shifted by the period (by both periods near a corner), are sampled
-  // with it. They come after the particles, so sums away from the seam, and every sum of a case
-  // without periodic axes, are the same as without images.
-  void addPeriodicImages() {
-    std::vector<int> axes;  // the periodic axes, as indices of Vec<Dim>
-    for (int d = 0; d < Dim; ++d) {
-      if (particles_.periodic[Dim == 2 && d == 1 ? 2 : d]) axes.push_back(d);
-    }
-    if (axes.empty()) return;
-    int shifts = 1;  // every combination of -1, 0, +1 periods over the axes
-    for (std::size_t a = 0; a < axes.size(); ++a) shifts *= 3;
-    const std::size_t count = position_.size();
-    for (std::size_t j = 0; j < count; ++j) {
-      for (int code = 1; code < shifts; ++code) {  // code 0: no shift, the particle itself
-        Vec<Dim> x = position_[j];
-        bool near = true;
-        for (int c = code, a = 0; a < static_cast<int>(axes.size()); ++a, c /= 3) {
-          const int d = axes[a], xyz = Dim == 2 && d == 1 ? 2 : d;
-          const double lo = particles_.domainMin[xyz], hi = particles_.domainMax[xyz];
-          x[d] += (c % 3 == 1 ? 1.0 : c % 3 == 2 ? -1.0 : 0.0) * (hi - lo);
-          near = near && x[d] > lo - kernel_.support && x[d] < hi + kernel_.support;
-        }
-        if (!near) continue;
-        fluid_.push_back(fluid_[j]);
-        position_.push_back(x);
-        volume_.push_back(volume_[j]);
-      }
-    }
-  }
-
-  void buildGrid() {
-    if (position_.empty()) return;
-    Vec<Dim> lo = position_[0], hi = position_[0];
-    for (const auto& x : position_) {
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-    origin_ = lo;
-    // Wider cells where the fluid is sparse in a large box (a splash far away), so that the
-    // grid never has many more cells than particles.
-    cellSize_ = kernel_.support;
-    const double maxCells = 4.0 * static_cast<double>(position_.size()) + 64.0;
-    for (;;) {
-      double total = 1;
-      for (int d = 0; d < Dim; ++d) total *= std::floor((hi[d] - lo[d]) / cellSize_) + 1;
-      if (total <= maxCells) break;
-      cellSize_ *= 2;
-    }
-    for (int d = 0; d < Dim; ++d) {
-      cells_[d] = static_cast<long>(std::floor((hi[d] - lo[d]) / cellSize_)) + 1;
-    }
-    long total = 1;
-    for (int d = 0; d < Dim; ++d) total *= cells_[d];
-    // Counting sort by cell: within a cell the fluid stays in particle order.
-    std::vector<std::uint32_t> cellOf(position_.size());
-    cellStart_.assign(static_cast<std::size_t>(total) + 1, 0);
-    for (std::size_t j = 0; j < position_.size(); ++j) {
-      cellOf[j] = static_cast<std::uint32_t>(linearCell(cellCoordinates(position_[j])));
-      ++cellStart_[cellOf[j] + 1];
-    }
-    for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
-    entries_.resize(position_.size());
-    std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t j = 0; j < position_.size(); ++j) {
-      entries_[fill[cellOf[j]]++] = static_cast<std::uint32_t>(j);
-    }
-  }
-
-  std::array<long, Dim> cellCoordinates(const Vec<Dim>& x) const {
-    std::array<long, Dim> c{};
-    for (int d = 0; d < Dim; ++d) {
-      const double f = std::floor((x[d] - origin_[d]) / cellSize_);
-      // Clamped well outside the grid, so that far points neither overflow nor find cells.
-      c[d] = static_cast<long>(std::clamp(f, -2.0, static_cast<double>(cells_[d]) + 1.0));
-    }
-    return c;
-  }
-
-  long linearCell(const std::array<long, Dim>& c) const {
-    long index = 0;
-    for (int d = Dim - 1; d >= 0; --d) index = index * cells_[d] + c[d];
-    return index;
-  }
-
-  // Calls visit(j) for every fluid particle in the cells around x (in the whole column of cells
-  // when wholeVertical).
-  template <class Visit>
-  void forCellsAround(const Vec<Dim>& x, bool wholeVertical, Visit&& visit) const {
-    if (position_.empty()) return;
-    const auto centre = cellCoordinates(x);
-    std::array<long, Dim> lo{}, hi{};
-    for (int d = 0; d < Dim; ++d) {
-      const bool wholeAxis = wholeVertical && d == Dim - 1;
-      lo[d] = wholeAxis ? 0 : std::max(centre[d] - 1, 0L);
-      hi[d] = wholeAxis ? cells_[d] - 1 : std::min(centre[d] + 1, cells_[d] - 1);
-      if (lo[d] > hi[d]) return;
-    }
-    std::array<long, Dim> c = lo;
-    for (;;) {
-      const long cell = linearCell(c);
-      for (std::uint32_t e = cellStart_[cell]; e < cellStart_[cell + 1]; ++e) visit(entries_[e]);
-      int d = 0;
-      while (d < Dim && ++c[d] > hi[d]) {
-        c[d] = lo[d];
-        ++d;
-      }
-      if (d == Dim) break;
-    }
-  }
-
   // The fluid within the support of x with their kernel values, in particle order (sorting
-  // makes the sums independent of the grid).
+  // makes the sums independent of the cells).
   void gather(const Vec<Dim>& x) const {
     near_.clear();
-    forCellsAround(x, false, [&](std::uint32_t j) {
-      const double r2 = (x - position_[j]).squaredNorm();
-      if (r2 < kernel_.support2) near_.emplace_back(j, kernel_.W(std::sqrt(r2)));
+    cells_.forEachNeighbour(fluid_.position, x, kernel_.support, [&](std::uint32_t j, double r2) {
+      near_.emplace_back(j, kernel_.W(std::sqrt(r2)));
     });
     std::sort(near_.begin(), near_.end());
   }
 
+  // The highest fluid point within a support of the vertical line through the station.
   double highestFluidNear(const Vec<Dim>& station) const {
+    Vec<Dim> lo = station, hi = station;
+    for (int d = 0; d < Dim - 1; ++d) {
+      lo[d] -= kernel_.support;
+      hi[d] += kernel_.support;
+    }
+    lo[Dim - 1] = -std::numeric_limits<double>::infinity();
+    hi[Dim - 1] = std::numeric_limits<double>::infinity();
     double highest = -std::numeric_limits<double>::infinity();
-    forCellsAround(station, true, [&](std::uint32_t j) {
+    cells_.forEachInBox(lo, hi, [&](std::uint32_t j) {
+      const Vec<Dim>& xj = fluid_.position[j];
       double horizontal2 = 0;
-      for (int d = 0; d < Dim - 1; ++d) {
-        horizontal2 += (position_[j][d] - station[d]) * (position_[j][d] - station[d]);
-      }
-      if (horizontal2 < kernel_.support2) highest = std::max(highest, position_[j][Dim - 1]);
+      for (int d = 0; d < Dim - 1; ++d) horizontal2 += (xj[d] - station[d]) * (xj[d] - station[d]);
+      if (horizontal2 < kernel_.support2) highest = std::max(highest, xj[Dim - 1]);
     });
     return highest;
   }
 
   const io::ParticleFileData& particles_;
   Kernel kernel_;
-  std::vector<std::uint32_t> fluid_;  // particle index of each fluid particle
-  std::vector<Vec<Dim>> position_;
-  std::vector<double> volume_;  // m / rho
-  Vec<Dim> origin_ = Vec<Dim>::Zero();
-  double cellSize_ = 1;
-  std::array<long, Dim> cells_{};
-  std::vector<std::uint32_t> cellStart_, entries_;
+  SampledFluid<Dim> fluid_;
+  CellList<Dim> cells_;
   mutable std::vector<std::pair<std::uint32_t, double>> near_;
 };
 

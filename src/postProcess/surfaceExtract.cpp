@@ -347,32 +347,26 @@ FreeSurfaceMarks markFreeSurfaceWith(const io::ParticleFileData& particles, cons
   FreeSurfaceMarks marks;
   std::vector<Vec<Dim>> position(n);
   std::vector<double> volume(n);
-  Domain<Dim> box;
-  box.min = Vec<Dim>::Constant(std::numeric_limits<double>::infinity());
-  box.max = -box.min;
   for (std::size_t i = 0; i < n; ++i) {
     position[i] = fromXyz<Dim>(particles.position[i]);
     volume[i] = volumeOf(particles, i);
-    box.min = box.min.cwiseMin(position[i]);
-    box.max = box.max.cwiseMax(position[i]);
     if (particles.kind[i] == 0) marks.particle.push_back(i);
   }
   marks.divergence.assign(marks.particle.size(), 0.0);
   marks.onSurface.assign(marks.particle.size(), 0);
   if (marks.particle.empty()) return marks;
 
-  CellList<Dim> cells(box, kernel.support);
+  // Cells of one support over the particles' box, by id: the sums' order (cell by cell) is the
+  // same for any memory order.
+  CellList<Dim> cells(CellList<Dim>::boxAround(position), kernel.support);
   cells.build(position, particles.id);
   const auto fluidCount = static_cast<long>(marks.particle.size());
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < fluidCount; ++k) {
     const std::size_t i = marks.particle[k];
     double divergence = 0;
-    cells.forEachCandidate(i, [&](std::size_t j, const Vec<Dim>&) {
-      const Vec<Dim> xij = position[i] - position[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 < kernel.support2 && j != i)
-        divergence -= volume[j] * r2 * kernel.gradFactor(std::sqrt(r2));
+    cells.forEachNeighbour(position, i, kernel.support, [&](std::uint32_t j, double r2) {
+      divergence -= volume[j] * r2 * kernel.gradFactor(std::sqrt(r2));
     });
     marks.divergence[k] = divergence;
     marks.onSurface[k] = divergence < threshold ? 1 : 0;

@@ -1,12 +1,14 @@
 // Unit tests of the cell-linked list (src/neighbours/cellList.h): the pairs within the support
 // found through forEachCandidate are exactly those of a brute-force all-pairs search (minimum
 // image on periodic axes), candidates come cell by cell in id order, and the neighbour lists do
-// not depend on the particles' memory order.
+// not depend on the particles' memory order; the point queries of post-processing
+// (forEachNeighbour, around, forEachInBox) find exactly what a brute force finds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -302,6 +304,135 @@ TEST(CellList, ShortPeriodicAxisIsRefused) {
   }
   domain.max = Vec<2>(3.0, 5.0);
   EXPECT_NO_THROW(CellList<2>(domain, 1.0));
+}
+
+// Point queries (post-processing's interface): forEachNeighbour(position, x, radius) reports
+// exactly the particles (or their periodic images) closer than radius to x, each once, in the
+// order of forEachCandidate(x); forEachNeighbour(position, i, radius) is the same for particle
+// i with i itself left out.
+template <int Dim>
+void checkPointQueries(const Case<Dim>& c, double minCellSize, int points, std::uint64_t seed) {
+  CellList<Dim> cells(c.domain, minCellSize);
+  cells.build(c.position, c.id);
+  const auto expected = bruteForce(c);
+  const double radius2 = c.support * c.support;
+  for (std::size_t i = 0; i < c.position.size(); ++i) {
+    std::map<std::int64_t, double> got;
+    cells.forEachNeighbour(c.position, i, c.support, [&](std::uint32_t j, double r2) {
+      EXPECT_NE(j, i);
+      EXPECT_TRUE(got.emplace(c.id[j], r2).second) << "reported twice";
+    });
+    ASSERT_EQ(got.size(), expected[i].size()) << "particle id " << c.id[i];
+    for (const auto& [id, shift] : expected[i]) EXPECT_TRUE(got.count(id)) << id;
+  }
+  Random random{seed};
+  for (int k = 0; k < points; ++k) {
+    Vec<Dim> x;
+    for (int a = 0; a < Dim; ++a) {  // some beyond a wall, to reach the border cells
+      const double margin = c.domain.periodic[a] ? 0.0 : c.support;
+      const double lo = c.domain.min[a] - margin, hi = c.domain.max[a] + margin;
+      x[a] = lo + (hi - lo) * random();
+    }
+    std::vector<std::pair<std::uint32_t, double>> candidates, found;
+    cells.forEachCandidate(x, [&](std::uint32_t j, const Vec<Dim>& shift) {
+      const double r2 = separation(x, c.position[j], shift).squaredNorm();
+      if (r2 < radius2) candidates.emplace_back(j, r2);
+    });
+    cells.forEachNeighbour(c.position, x, c.support,
+                           [&](std::uint32_t j, double r2) { found.emplace_back(j, r2); });
+    EXPECT_EQ(found, candidates) << "in the candidates' order";
+    // Brute force over every image on the periodic axes (at most one is within the support).
+    std::size_t within = 0;
+    for (std::size_t j = 0; j < c.position.size(); ++j) {
+      for (int code = 0; code < (Dim == 2 ? 9 : 27); ++code) {
+        Vec<Dim> shift = Vec<Dim>::Zero();
+        bool valid = true;
+        for (int a = 0, digits = code; a < Dim; ++a, digits /= 3) {
+          const int offset = digits % 3 - 1;
+          if (offset != 0 && !c.domain.periodic[a]) valid = false;
+          shift[a] = offset * (c.domain.max[a] - c.domain.min[a]);
+        }
+        if (valid && separation(x, c.position[j], shift).squaredNorm() < radius2) ++within;
+      }
+    }
+    EXPECT_EQ(found.size(), within) << "at " << x.transpose();
+  }
+}
+
+TEST(CellList, PointQueriesMatchBruteForce2D) {
+  Domain<2> domain;
+  domain.min = Vec<2>(-0.1, 0.0);
+  domain.max = Vec<2>(0.93, 0.61);
+  checkPointQueries(makeCase(domain, 0.07, 700, 0.05, 21), 0.07, 400, 31);
+}
+
+TEST(CellList, PointQueriesMatchBruteForcePeriodic3D) {
+  Domain<3> domain;
+  domain.min = Vec<3>(0.0, -0.25, 0.0);
+  domain.max = Vec<3>(0.3, 0.25, 0.3);
+  domain.periodic = {true, true, false};
+  checkPointQueries(makeCase(domain, 0.099, 900, 0.05, 22), 0.099, 400, 32);
+}
+
+// around(): the points' own box, binned by index, with wider cells where a far point would make
+// the box mostly empty; the queries stay exact.
+TEST(CellList, AroundPointsAnywhere) {
+  Domain<2> unit;
+  unit.max = Vec<2>(1.0, 1.0);
+  Case<2> c = makeCase(unit, 0.05, 300, 0.0, 23);
+  c.position.push_back(Vec<2>(400.0, -250.0));  // a splash far away
+  c.id.push_back(1);
+  const CellList<2> cells = CellList<2>::around(c.position, c.support);
+  EXPECT_LE(cells.cellCount(), 4 * c.position.size() + 64);
+  const Domain<2> box = CellList<2>::boxAround(c.position);
+  for (const auto& p : c.position) {
+    EXPECT_TRUE(box.contains(p));
+  }
+  EXPECT_EQ(box.max[0], 400.0);
+  EXPECT_EQ(box.min[1], -250.0);
+  for (std::size_t i = 0; i < c.position.size(); ++i) {
+    std::vector<std::uint32_t> found, expected;
+    cells.forEachNeighbour(c.position, c.position[i], c.support,
+                           [&](std::uint32_t j, double) { found.push_back(j); });
+    for (std::size_t j = 0; j < c.position.size(); ++j) {
+      if ((c.position[i] - c.position[j]).squaredNorm() < c.support * c.support)
+        expected.push_back(static_cast<std::uint32_t>(j));
+    }
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, expected) << "point " << i;
+  }
+  // Without ids, a cell holds its particles in index order.
+  const auto& sorted = cells.sortedParticles();
+  for (std::size_t k = 1; k < sorted.size(); ++k) {
+    if (cells.cellOfParticle(sorted[k]) == cells.cellOfParticle(sorted[k - 1])) {
+      EXPECT_LT(sorted[k - 1], sorted[k]);
+    }
+  }
+  EXPECT_EQ(CellList<2>::around({}, 0.1).cellCount(), 1u);
+}
+
+// forEachInBox: every particle inside the box (a vertical column here, as the gauges ask for),
+// each once.
+TEST(CellList, BoxQueryVisitsEveryParticleInsideOnce) {
+  Domain<3> domain;
+  domain.max = Vec<3>(1.0, 0.5, 0.8);
+  const auto c = makeCase(domain, 0.06, 1500, 0.0, 24);
+  const CellList<3> cells = CellList<3>::around(c.position, c.support);
+  const double inf = std::numeric_limits<double>::infinity();
+  const Vec<3> lo(0.4, 0.1, -inf), hi(0.52, 0.16, inf);
+  std::vector<std::uint32_t> visited;
+  cells.forEachInBox(lo, hi, [&](std::uint32_t j) { visited.push_back(j); });
+  std::sort(visited.begin(), visited.end());
+  EXPECT_EQ(std::adjacent_find(visited.begin(), visited.end()), visited.end());
+  std::size_t inside = 0;
+  for (std::size_t j = 0; j < c.position.size(); ++j) {
+    const Vec<3>& p = c.position[j];
+    if (p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1]) continue;
+    ++inside;
+    EXPECT_TRUE(std::binary_search(visited.begin(), visited.end(), j)) << "missed " << j;
+  }
+  EXPECT_GT(inside, 10u);
+  EXPECT_LT(visited.size(), c.position.size() / 2) << "the box, not the whole domain";
 }
 
 }  // namespace

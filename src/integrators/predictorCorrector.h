@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "models/interaction.h"
+#include "models/rates.h"
 #include "motion/motion.h"
 #include "particles/particleSet.h"
 

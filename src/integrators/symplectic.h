@@ -13,7 +13,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "models/interaction.h"
+#include "models/rates.h"
 #include "motion/motion.h"
 #include "particles/particleSet.h"
 

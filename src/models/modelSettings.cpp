@@ -59,7 +59,7 @@ ModelSettings readModelSettings(const Dictionary& dict) {
                   "densityFilter", "boundary", "densityLimits"});
   ModelSettings s;
   s.kernel = selected(dict, "kernel", "cubicSpline", kernels());
-  s.hdx = dict.scalar("hdx", 1.3, Bounds::closed(0.5, 4.0));
+  s.hdx = dict.scalar("hdx", defaultHdx, Bounds::closed(0.5, 4.0));
   s.timeScheme = selected(dict, "timeScheme", "predictorCorrector", timeSchemes());
 
   const Dictionary viscosity = dict.optionalSubDict("viscosity");

@@ -33,6 +33,7 @@
 #include "io/polyDataWriter.h"
 #include "io/timeDirectories.h"
 #include "io/vtkMessages.h"
+#include "kernels/withKernel.h"
 #include "models/modelSettings.h"
 #include "neighbours/cellList.h"
 #include "postProcess/sphInterpolation.h"
@@ -265,32 +266,26 @@ FreeSurfaceMarks markFreeSurfaceWith(const io::ParticleFileData& particles, cons
   FreeSurfaceMarks marks;
   std::vector<Vec<Dim>> position(n);
   std::vector<double> volume(n);
-  Domain<Dim> box;
-  box.min = Vec<Dim>::Constant(std::numeric_limits<double>::infinity());
-  box.max = -box.min;
   for (std::size_t i = 0; i < n; ++i) {
     position[i] = fromXyz<Dim>(particles.position[i]);
     volume[i] = volumeOf(particles, i);
-    box.min = box.min.cwiseMin(position[i]);
-    box.max = box.max.cwiseMax(position[i]);
     if (particles.kind[i] == 0) marks.particle.push_back(i);
   }
   marks.divergence.assign(marks.particle.size(), 0.0);
   marks.onSurface.assign(marks.particle.size(), 0);
   if (marks.particle.empty()) return marks;
 
-  CellList<Dim> cells(box, kernel.support);
+  // Cells of one support over the particles' box, by id: the sums' order (cell by cell) is the
+  // same for any memory order.
+  CellList<Dim> cells(CellList<Dim>::boxAround(position), kernel.support);
   cells.build(position, particles.id);
   const auto fluidCount = static_cast<long>(marks.particle.size());
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < fluidCount; ++k) {
     const std::size_t i = marks.particle[k];
     double divergence = 0;
-    cells.forEachCandidate(i, [&](std::size_t j, const Vec<Dim>&) {
-      const Vec<Dim> xij = position[i] - position[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 < kernel.support2 && j != i)
-        divergence -= volume[j] * r2 * kernel.gradFactor(std::sqrt(r2));
+    cells.forEachNeighbour(position, i, kernel.support, [&](std::uint32_t j, double r2) {
+      divergence -= volume[j] * r2 * kernel.gradFactor(std::sqrt(r2));
     });
     marks.divergence[k] = divergence;
     marks.onSurface[k] = divergence < threshold ? 1 : 0;
@@ -379,11 +374,7 @@ SurfaceMesh contourIndicator(const IndicatorGrid& grid, int dimension, double is
 FreeSurfaceMarks markFreeSurface(const io::ParticleFileData& particles, KernelType kernel, double h,
                                  double threshold) {
   return withKernel(kernel, particles.dimension, h, [&](const auto& w) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(w)>, CubicSpline<2>> ||
-                  std::is_same_v<std::decay_t<decltype(w)>, WendlandC2<2>>)
-      return markFreeSurfaceWith<2>(particles, w, threshold);
-    else
-      return markFreeSurfaceWith<3>(particles, w, threshold);
+    return markFreeSurfaceWith<std::decay_t<decltype(w)>::dimension>(particles, w, threshold);
   });
 }
 
@@ -414,9 +405,7 @@ SurfaceExtract::SurfaceExtract(const Dictionary& dict, const FunctionObjectConte
                   settings_.cellSize ? "" : " (default 0.5 dx)");
 
   // The run's kernel and h, so that the indicator is the solver's own interpolation.
-  const SphInterpolation interpolation = readInterpolation(context.caseDir);
-  settings_.kernel = interpolation.kernel;
-  settings_.hdx = interpolation.hdx;
+  settings_.interpolation = readInterpolation(context.caseDir);
 }
 
 void SurfaceExtract::check(const io::ParticleFileData& particles) const {
@@ -438,8 +427,8 @@ void SurfaceExtract::execute(const io::ParticleFileData& particles) {
     throw InputError(fmt::format("{}: the particles' spacing dx is {}: expected a positive value",
                                  name(), particles.dx));
   IndicatorSettings indicator;
-  indicator.kernel = settings_.kernel;
-  indicator.h = settings_.hdx * particles.dx;
+  indicator.kernel = settings_.interpolation.kernel;
+  indicator.h = settings_.interpolation.hdx * particles.dx;
   indicator.cellSize = settings_.cellSize.value_or(defaultCellSizeInDx * particles.dx);
   indicator.includeBoundary = settings_.includeBoundary;
   const double threshold =
@@ -447,8 +436,9 @@ void SurfaceExtract::execute(const io::ParticleFileData& particles) {
   if (!described_) {
     log::info(
         "{}: {} kernel, h = {:.6g} m ({} dx); cellSize {:.6g} m{}; isoValue {}{}", name(),
-        kernelNames()[static_cast<int>(indicator.kernel)], indicator.h, settings_.hdx,
-        indicator.cellSize, settings_.cellSize ? "" : " (default: 0.5 dx)", settings_.isoValue,
+        kernelNames()[static_cast<int>(indicator.kernel)], indicator.h,
+        settings_.interpolation.hdx, indicator.cellSize,
+        settings_.cellSize ? "" : " (default: 0.5 dx)", settings_.isoValue,
         settings_.freeSurface ? fmt::format("; free surface where div r < {}", threshold) : "");
     described_ = true;
   }

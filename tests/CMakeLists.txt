@@ -38,6 +38,7 @@ sph_unit_test(probeComparisonTest unit/probeComparisonTest.cpp LIBS sphPostProce
 sph_unit_test(runControlDictTest unit/runControlDictTest.cpp LIBS sphSolver)
 sph_unit_test(runTimeTest unit/runTimeTest.cpp LIBS sphSolver)
 sph_unit_test(threadGovernorTest unit/threadGovernorTest.cpp LIBS sphSolver)
+sph_unit_test(phaseClockTest unit/phaseClockTest.cpp LIBS sphSolver)
 sph_unit_test(periodicPostProcessTest unit/periodicPostProcessTest.cpp LIBS sphPostProcess)
 sph_unit_test(mdbcTest unit/mdbcTest.cpp LIBS sphGeometry sphModels sphNeighbours sphParticles)
 sph_unit_test(shapesTest unit/shapesTest.cpp
@@ -113,7 +114,10 @@ sph_case_test(wallImpact2DValidationTest wallImpact2DValidationTest.cpp VALIDATI
 
 # The benchmark's short mode: every benchmark code path runs (no timing is asserted).
 add_test(NAME sphBenchQuick COMMAND sphBench --quick --output ${CMAKE_BINARY_DIR}/testRuns/sphBenchQuick)
-set_tests_properties(sphBenchQuick PROPERTIES LABELS bench TIMEOUT 300)
+set_tests_properties(sphBenchQuick PROPERTIES LABELS bench TIMEOUT 300 FIXTURES_SETUP benchQuick)
+add_test(NAME sphBenchQuick.endToEndRow COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/endToEndRowTest.sh
+  ${CMAKE_BINARY_DIR}/testRuns/sphBenchQuick)
+set_tests_properties(sphBenchQuick.endToEndRow PROPERTIES LABELS bench FIXTURES_REQUIRED benchQuick)
 
 # The user-facing scripts of bin/ and etc/, one test each (label "scripts").
 add_subdirectory(scripts)

@@ -50,4 +50,12 @@ int runProcess(const std::vector<std::string>& argv, const ProcessOptions& optio
   return WIFEXITED(status) ? WEXITSTATUS(status) : 127;
 }
 
+std::filesystem::path executableDirectory(const char* argv0) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) return self.parent_path();
+  return fs::absolute(argv0).parent_path();
+}
+
 }  // namespace sph

@@ -18,4 +18,8 @@ struct ProcessOptions {
 // its exit code: 127 if it could not be started, 128 + N if signal N killed it.
 int runProcess(const std::vector<std::string>& argv, const ProcessOptions& options = {});
 
+// The folder of the running executable (argv0 if /proc/self/exe cannot be read): the other
+// applications of the same build are there.
+std::filesystem::path executableDirectory(const char* argv0);
+
 }  // namespace sph

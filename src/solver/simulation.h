@@ -13,6 +13,7 @@
 #include "core/dictionary.h"
 #include "core/domain.h"
 #include "core/log.h"
+#include "core/phaseClock.h"
 #include "integrators/timeIntegrator.h"
 #include "integrators/timeStep.h"
 #include "io/particleFile.h"
@@ -123,7 +124,10 @@ class Simulation {
 
   // First half of a step: the rates at the current state; returns the stable time step.
   TimeStepLimits evaluate() {
-    if (neighbours_.stale(particles_.position)) reorderAndRebuild();
+    {
+      const auto timed = phases_.time(Phase::neighbourSearch);
+      if (neighbours_.stale(particles_.position)) reorderAndRebuild();
+    }
     if (mdbc_) setup_.boundaries.posesAt(time_, nowPoses_);
     evaluateAt(particles_.position, particles_.velocity, particles_.density, nowPoses_, ratesNow_);
     if (mdbc_) {
@@ -167,8 +171,10 @@ class Simulation {
                         });
     // Work of the moving boundaries over the step: their power at the half-step state (the last
     // evaluation, whose rates made the step) times dt.
-    if (boundaryPower_.active())
+    if (boundaryPower_.active()) {
+      const auto timed = phases_.time(Phase::forces);
       boundaryWork_ += dt * boundaryPower_(state_, particles_.kind, neighbours_, coefficients_);
+    }
     if (periodic()) wrapIntoPeriod();
     if (setup_.domain.hasOutflow()) removeOutflow();
     time_ = end;
@@ -176,7 +182,8 @@ class Simulation {
     if constexpr (compiled::shepard) {
       if (setup_.models.shepard && stepIndex_ % setup_.models.shepardInterval == 0) {
         // Rebuilt without reordering: previous_ must keep the memory order of particles_.
-        if (neighbours_.stale(particles_.position))
+        if (const auto timed = phases_.time(Phase::neighbourSearch);
+            neighbours_.stale(particles_.position))
           neighbours_.build(particles_.position, particles_.id, particles_.kind);
         shepard_(particles_, neighbours_, h_, filtered_);
         particles_.density.swap(filtered_);
@@ -246,6 +253,10 @@ class Simulation {
 
   const ParticleSet<Dim>& particles() const { return particles_; }
   const NeighbourList<Dim>& neighbourList() const { return neighbours_; }
+  // Where the wall time goes: the simulation times its neighbour search and forces; the time
+  // loop around it the rest (sphFoamRun.cpp).
+  PhaseClock& phases() { return phases_; }
+  const PhaseClock& phases() const { return phases_; }
 
   // Interacting pairs (within the support) per particle at the current positions, counting
   // each pair from both sides, as the loop visits them.
@@ -368,7 +379,9 @@ class Simulation {
   void evaluateAt(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
                   const std::vector<double>& rho, const BodyPoses<Dim>& poses, Rates<Dim>& rates) {
     // The predicted half-step positions may have moved past the skin: rebuild (no reorder).
-    if (neighbours_.stale(x)) neighbours_.build(x, particles_.id, particles_.kind);
+    if (const auto timed = phases_.time(Phase::neighbourSearch); neighbours_.stale(x))
+      neighbours_.build(x, particles_.id, particles_.kind);
+    const auto timed = phases_.time(Phase::forces);
     packState(x, v, rho, particles_, eos_, state_);
     if (mdbc_) (*mdbc_)(state_, particles_, poses, neighbours_, setup_.domain, eos_);
     rates_(state_, particles_.kind, neighbours_, coefficients_, gravity_, rates);
@@ -398,6 +411,7 @@ class Simulation {
   OutflowCount outflow_;
   BoundaryPower<Dim> boundaryPower_{setup_.models, particles_.kind};  // inactive: no moving ones
   double boundaryWork_ = 0.0;
+  PhaseClock phases_;
   double time_;
   long stepIndex_;
 };

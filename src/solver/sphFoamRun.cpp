@@ -149,6 +149,7 @@ class TimeLoop {
     in_.functions.executeStart(in_.start, runTime_.timeIndex());
     for (RunObserver<Dim>* o : observers_) o->begin(currentTimeState());
 
+    sim_.phases() = PhaseClock();  // the wall time of the loop, phase by phase, from now
     const auto wallStart = std::chrono::steady_clock::now();
     const long firstStep = runTime_.timeIndex();
     lastStepsAtWrite_ = firstStep;
@@ -161,14 +162,21 @@ class TimeLoop {
         exitCode = exitCode::breakdown;  // reported; the last good state is on disk
         break;
       }
+      const auto timed = sim_.phases().time(Phase::functionObjects);
       runFunctionObjects(runTime_.writeTime());
     }
     if (exitCode == exitCode::ok) exitCode = runTime_.exitStatus();
-    writer_.finish();
-    in_.functions.end();
+    {
+      const auto timed = sim_.phases().time(Phase::writes);
+      writer_.finish();
+    }
+    {
+      const auto timed = sim_.phases().time(Phase::functionObjects);
+      in_.functions.end();
+    }
 
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    sim_.phases().settle();
+    const double wall = sim_.phases().total();
     const auto& p = sim_.particles();
     log::info("\nEnd of run: t = {:.12g}, {} steps, {} particles", runTime_.value(),
               runTime_.timeIndex() - firstStep, p.size());
@@ -187,6 +195,7 @@ class TimeLoop {
             ? fmt::format(" at most, {} at the end: {} change{} to follow the free cores",
                           governor.threads(), governor.changes(), governor.changes() > 1 ? "s" : "")
             : std::string());
+    log::info("{}", phaseTable(sim_.phases(), particleSteps_));
     return exitCode;
   }
 
@@ -237,7 +246,11 @@ class TimeLoop {
   // .failed. (Particles removed at an outflow in the last step are gone from both states.)
   bool evolve() {
     const std::size_t particles = sim_.particles().size();  // of this step (outflow changes it)
-    if (runTime_.advance(sim_)) particleSteps_ += static_cast<double>(particles);
+    {
+      const auto timed = sim_.phases().time(Phase::update);
+      if (runTime_.advance(sim_)) particleSteps_ += static_cast<double>(particles);
+    }
+    const auto timed = sim_.phases().time(Phase::checks);
     for (RunObserver<Dim>* o : observers_) {
       const std::string broken = o->afterStep();
       if (broken.empty()) continue;
@@ -255,11 +268,13 @@ class TimeLoop {
   bool checkAndWrite(std::chrono::steady_clock::time_point wallStart) {
     const TimeState now = currentTimeState();
     for (RunObserver<Dim>* o : observers_) {
+      const auto timed = sim_.phases().time(Phase::checks);
       if (const std::string broken = o->beforeWrite(now); !broken.empty()) {
         stopAtBreakdown(broken, runTime_.lastWrittenTime());
         return false;
       }
     }
+    const auto timed = sim_.phases().time(Phase::writes);
     write();
     reportProgress(wallStart);
     return true;

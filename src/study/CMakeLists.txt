@@ -1,2 +1,2 @@
-add_library(sphStudies studySettings.cpp studyRun.cpp studyReport.cpp)
+add_library(sphStudies studySettings.cpp studyRun.cpp studyReport.cpp endToEndRun.cpp)
 target_link_libraries(sphStudies PUBLIC sphCore PRIVATE sphIo sphPostProcess)

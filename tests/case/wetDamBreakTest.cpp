@@ -3,14 +3,36 @@
 // and energy bookkeeping of postProcessing/energy/0/energy.dat adds up (also without viscosity,
 // where the scheme conserves energy).
 #include <cmath>
+#include <map>
+#include <regex>
 
 #include "caseRunner.h"
 #include "evidence.h"
 #include "postProcess/functionObject.h"
+#include "core/phaseClock.h"
 
 namespace sph::test {
 
 void expectEnergyBookkeeping(const Case& c, const RunResult& solve);
+
+// The time per phase at the end of the log: every phase, adding up to the wall time printed
+// (to the table's rounding), the writes and function objects of this case counted, and the
+// interaction loop the largest share (doc/benchmark.md).
+void expectPhaseTable(const std::string& log) {
+  const std::map<std::string, double> phases = readPhaseTable(log);
+  ASSERT_EQ(phases.size(), phaseNames.size()) << log;
+  double sum = 0.0;
+  for (const auto& [name, seconds] : phases) {
+    EXPECT_GE(seconds, 0.0) << name;
+    sum += seconds;
+  }
+  std::smatch wall;
+  ASSERT_TRUE(std::regex_search(log, wall, std::regex(R"(Wall time ([0-9.]+) s,)"))) << log;
+  EXPECT_NEAR(sum, std::stod(wall[1]), 0.001 * phases.size());
+  EXPECT_GT(phases.at("writes"), 0.0);
+  EXPECT_GT(phases.at("function objects"), 0.0);
+  for (const auto& [name, seconds] : phases) EXPECT_LE(seconds, phases.at("forces")) << name;
+}
 
 // (One run for the bore and the energy: a run takes a minute or two.)
 TEST(WetDamBreak, BoreAdvancesAsStokerPredictsByPointThree) {
@@ -20,6 +42,7 @@ TEST(WetDamBreak, BoreAdvancesAsStokerPredictsByPointThree) {
   const RunResult solve = c.run("sphFoam");
   ASSERT_EQ(solve.exitCode, 0) << solve.errors;
   EXPECT_NE(solve.output.find("particle-steps per second"), std::string::npos);
+  expectPhaseTable(solve.output);
 
   // Every 0.05 s written, named exactly.
   std::vector<std::string> names;

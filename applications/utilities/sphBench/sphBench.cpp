@@ -1,17 +1,22 @@
 // sphBench: throughput of the solver's real code path on the reference scenes, with the cost of
 // each optional model and the bore position it buys (see sph::bench and README.md).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "core/arguments.h"
 #include "core/errors.h"
+#include "core/phaseClock.h"
+#include "core/process.h"
 #include "io/timeDirectories.h"
 #include "models/compiledModels.h"
 #include "solver/benchmark.h"
+#include "study/endToEndRun.h"
 
 namespace fs = std::filesystem;
 using sph::bench::BenchCase;
@@ -95,9 +100,78 @@ std::string fmtOr(double v, const char* format, double missing = -1.0) {
   return v == missing ? std::string("-") : fmt::format(fmt::runtime(format), v);
 }
 
+// The wetDamBreak tutorial end to end (preProcess, sphFoam with its writes every 0.01 s, the
+// moving gate and the function objects) at the dx of the benchmark's wet-bed row: what a user
+// gets against the in-memory blocks, phase by phase. Written to endToEnd.csv and results.md.
+struct EndToEndRow {
+  double dx = 0.0;
+  sph::study::EndToEndRun e2e;
+  double blockRate = 0.0;  // the wet-bed block's particle-steps/s at the same dx (0: not run)
+};
+
+EndToEndRow runEndToEndRow(bool quick, const fs::path& root, const fs::path& output,
+                           const fs::path& binDir, const std::vector<BenchCase>& cases,
+                           const std::vector<BenchResult>& results) {
+  EndToEndRow row;
+  row.dx = quick ? 0.005 : 0.0025;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    if (cases[k].scene == "wetBed" && cases[k].dx == row.dx && cases[k].variant == "seed" &&
+        cases[k].threads == 0 && results[k].error.empty())
+      row.blockRate = results[k].particleStepsPerSecond;
+  }
+  // Quick: to 0.25 s, past the gate's opening and into the error's window.
+  row.e2e = sph::study::runEndToEnd(root / "tutorials" / "wetDamBreak", row.dx, omp_get_max_threads(),
+                                    quick ? std::optional<double>(0.25) : std::nullopt,
+                                    output / "endToEnd", binDir);
+  return row;
+}
+
+std::string endToEndCsv(const EndToEndRow& row) {
+  const sph::study::RunResult& r = row.e2e.run;
+  std::string header = "case,dx,particles,steps,wall_s,particle_steps_per_s,ns_per_particle_step,"
+                       "threads,block_particle_steps_per_s,share_of_block,error";
+  std::string line = fmt::format(
+      "wetDamBreak tutorial,{},{},{},{:.3f},{:.6g},{:.2f},{},{:.6g},{:.4f},{:.6g}", row.dx,
+      r.particles, r.steps, r.wallTime, r.particleStepsPerSecond,
+      r.particleStepsPerSecond > 0 ? 1e9 / r.particleStepsPerSecond : 0.0, omp_get_max_threads(),
+      row.blockRate, row.blockRate > 0 ? r.particleStepsPerSecond / row.blockRate : 0.0, r.error);
+  for (const char* name : sph::phaseNames) {
+    std::string column = name;
+    std::replace(column.begin(), column.end(), ' ', '_');
+    header += ",phase_" + column + "_s";
+    const auto found = row.e2e.phases.find(name);
+    line += found == row.e2e.phases.end() ? "," : fmt::format(",{:.3f}", found->second);
+  }
+  return header + "\n" + line + "\n";
+}
+
+std::string endToEndMarkdown(const EndToEndRow& row) {
+  const sph::study::RunResult& r = row.e2e.run;
+  const double particleSteps = static_cast<double>(r.particles) * static_cast<double>(r.steps);
+  std::string md = fmt::format(
+      "\n## The wetDamBreak tutorial end to end (dx = {} m, {} threads)\n\n"
+      "{} particles, {} steps, {:.2f} s: {:.3g} M particle-steps/s{}; error ({}) {:.4g}.\n\n"
+      "| phase | s | share | ns/particle-step |\n|---|---|---|---|\n",
+      row.dx, omp_get_max_threads(), r.particles, r.steps, r.wallTime,
+      r.particleStepsPerSecond / 1e6,
+      row.blockRate > 0 ? fmt::format(", {:.0f}% of the wet-bed block's {:.3g} M",
+                                      100.0 * r.particleStepsPerSecond / row.blockRate, row.blockRate / 1e6)
+                        : std::string(),
+      row.e2e.errorLabel, r.error);
+  for (const char* name : sph::phaseNames) {
+    const auto found = row.e2e.phases.find(name);
+    if (found == row.e2e.phases.end()) continue;
+    md += fmt::format("| {} | {:.3f} | {:.1f}% | {:.1f} |\n", name, found->second,
+                      r.wallTime > 0 ? 100.0 * found->second / r.wallTime : 0.0,
+                      particleSteps > 0 ? found->second / particleSteps * 1e9 : 0.0);
+  }
+  return md;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const fs::path binDir = sph::executableDirectory(argv[0]);
   try {
     const sph::Arguments args(
         argc, argv, "sphBench",
@@ -106,7 +180,9 @@ int main(int argc, char** argv) {
         "position at t = 0.3 s at each resolution. Writes results.csv and results.md.",
         {{"quick", "", "a short run of every code path (seconds; what CI runs)"},
          {"modelCost", "", "only the rows of the model costs (wet bed, each model on and off)"},
-         {"only", "LABEL", "only the rows with this case or models label ('block3D dx=0.007', 'xsph off')"},
+         {"only", "LABEL",
+          "only the rows with this case or models label ('block3D dx=0.007', 'xsph off', 'end to "
+          "end')"},
          {"output", "DIR", "where to write results.csv and results.md (default: sphBench)"},
          {"passes", "N", "passes over all cases; the fastest pass of each case counts (default 3)"},
          {"root", "DIR", "the sphFoam source tree with tutorials/ (default: this build's)"}});
@@ -130,7 +206,7 @@ int main(int argc, char** argv) {
     if (args.found("only")) {
       const std::string only = args.value("only");
       std::erase_if(cases, [&](const BenchCase& c) { return c.variant != only && c.name != only; });
-      if (cases.empty()) throw sph::InputError(fmt::format("-only: no rows labelled '{}'", only));
+      if (cases.empty() && only != "end to end") throw sph::InputError(fmt::format("-only: no rows labelled '{}'", only));
     }
     std::vector<BenchResult> results;
     const std::string header = fmt::format(
@@ -200,6 +276,29 @@ int main(int argc, char** argv) {
                         c.name, c.variant, r.particles, r.neighboursPerParticle, r.steps,
                         r.wallSeconds, r.particleStepsPerSecond / 1e6, r.nanosecondsPerParticleStep,
                         r.peakMemoryMiB, r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"));
+    }
+    // The tutorial end to end last, on the machine as the blocks found it.
+    if (!args.found("modelCost") && *sph::compiled::removedModel == '\0' &&
+        (!args.found("only") || args.value("only") == "end to end")) {
+      fmt::print("\nwetDamBreak tutorial end to end (preProcess, sphFoam) in {}\n",
+                 (output / "endToEnd").string());
+      std::fflush(stdout);
+      const EndToEndRow row = runEndToEndRow(quick, root, output, binDir, cases, results);
+      const sph::study::RunResult& r = row.e2e.run;
+      if (!r.failure.empty()) {
+        fmt::print("wetDamBreak tutorial end to end failed: {}\n", r.failure);
+        failed = true;
+      } else {
+        fmt::print("{:<22} {:<14} {:>9} {:>7} {:>6} {:>8.3f} {:>12.4g} {:>9.1f}   {}\n",
+                   fmt::format("wetDamBreak dx={}", row.dx), "end to end", r.particles, "-",
+                   r.steps, r.wallTime, r.particleStepsPerSecond,
+                   1e9 / r.particleStepsPerSecond,
+                   row.blockRate > 0
+                       ? fmt::format("{:.0f}% of the block", 100.0 * r.particleStepsPerSecond / row.blockRate)
+                       : std::string("(no block row at this dx)"));
+        sph::io::writeFileAtomically(output / "endToEnd.csv", endToEndCsv(row));
+        md += endToEndMarkdown(row);
+      }
     }
     sph::io::writeFileAtomically(output / "results.csv", csv);
     sph::io::writeFileAtomically(output / "results.md", md);

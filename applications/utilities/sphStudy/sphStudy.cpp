@@ -14,6 +14,7 @@
 #include "core/dictionary.h"
 #include "core/errors.h"
 #include "core/log.h"
+#include "core/process.h"
 #include "study/studyReport.h"
 #include "study/studyRun.h"
 #include "study/studySettings.h"
@@ -22,20 +23,8 @@ namespace fs = std::filesystem;
 using namespace sph;
 using namespace sph::study;
 
-namespace {
-
-// The folder of this executable: the other applications of the same build are there.
-fs::path ownDirectory(const char* argv0) {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) return self.parent_path();
-  return fs::absolute(argv0).parent_path();
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  const fs::path binDir = ownDirectory(argv[0]);
+  const fs::path binDir = executableDirectory(argv[0]);
   return runApplication(
       argc, argv, "sphStudy",
       "Speed against error: runs the case over the resolutions and models of system/studyDict, "

@@ -14,6 +14,7 @@
 // The instantiations live in interaction<Dim>D<Kernel>.cpp, one file per dimension and kernel
 // so that they compile in parallel.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <type_traits>
 #include <vector>
@@ -65,6 +66,27 @@ Models modelsOf(const compiled::RuntimeModels& runtime) {
   }
 }
 
+// The pair values of one fluid particle's list, gathered into contiguous arrays (structure of
+// arrays) for the pair terms' loop; grown to the longest list and reused.
+template <int Dim>
+struct PairBuffer {
+  std::array<std::vector<double>, Dim> x, v;  // x_ij, v_ij
+  std::vector<double> r2, vDotX, mass, density, pOverRho2, soundSpeed, fluid, hydrostatic;
+  std::vector<double> continuity, mu, pressure, laminar, diffusion, xsph;  // the pair terms
+
+  void reserve(std::size_t entries) {
+    if (r2.size() >= entries) return;
+    for (int a = 0; a < Dim; ++a) {
+      x[a].resize(entries);
+      v[a].resize(entries);
+    }
+    for (std::vector<double>* array : {&r2, &vDotX, &mass, &density, &pOverRho2, &soundSpeed,
+                                       &fluid, &hydrostatic, &continuity, &mu, &pressure,
+                                       &laminar, &diffusion, &xsph})
+      array->resize(entries);
+  }
+};
+
 // Models: compiled::FixedModels<...> (models.x are constants; `runtime` is not read) or
 // compiled::RuntimeModels (models = runtime).
 template <int Dim, typename Kernel, typename Models>
@@ -81,7 +103,10 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
   // (the Tait difference linearised: within the support the two differ by < 1e-5 relative).
   const Vec<Dim> hydrostaticGradient = coeff.hydrostatic * gravity;
 
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel
+  {
+  PairBuffer<Dim> buffer;  // this thread's
+#pragma omp for schedule(dynamic, 256)
   for (long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     const PairState<Dim>& pi = state[i];
@@ -106,55 +131,110 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       continue;
     }
 
+    // Three stages, each the same arithmetic as one pass over the pairs would do, so the
+    // results are those of that pass to the bit (doc/benchmark.md):
+    // 1. gather: each entry's pair values, the neighbours within the support kept without a
+    //    branch (in a disordered flow a test per entry mispredicts at random; on the lattice
+    //    of water at rest, as at a benchmark's start, it predicts perfectly);
+    // 2. the pair terms over contiguous arrays: a loop without branches, which the compiler
+    //    vectorises (the kernel's and the viscosity's selects become blends);
+    // 3. the sums, in list order (by neighbour id).
+    const std::uint32_t* const first = list.begin(i);
+    const std::size_t entries = static_cast<std::size_t>(list.end(i) - first);
+    buffer.reserve(entries);
+    std::size_t pairs = 0;
+    for (std::size_t k = 0; k < entries; ++k) {
+      const std::uint32_t e = first[k];
+      const PairState<Dim>& pj = state[NeighbourList<Dim>::index(e)];
+      const Vec<Dim> xij = pi.position - (pj.position + list.shift(e));
+      const Vec<Dim> vij = pi.velocity - pj.velocity;
+      const double r2 = xij.squaredNorm();
+      for (int a = 0; a < Dim; ++a) {
+        buffer.x[a][pairs] = xij[a];
+        buffer.v[a][pairs] = vij[a];
+      }
+      buffer.r2[pairs] = r2;
+      buffer.vDotX[pairs] = vij.dot(xij);
+      buffer.mass[pairs] = pj.mass;
+      buffer.density[pairs] = pj.density;
+      buffer.pOverRho2[pairs] = pj.pressureOverRho2;
+      buffer.soundSpeed[pairs] = pj.soundSpeed;
+      // A 0/1 weight from the list entry: fluid-only models skip boundary neighbours.
+      buffer.fluid[pairs] = NeighbourList<Dim>::isBoundary(e) ? 0.0 : 1.0;
+      if (models.diffusion == DensityDiffusion::fourtakas)
+        buffer.hydrostatic[pairs] = hydrostaticGradient.dot(xij);
+      pairs += r2 < kernel.support2;
+    }
+
+    // (Restrict: the arrays do not overlap, which lets the compiler vectorise the loop.)
+    const double* __restrict const r2s = buffer.r2.data();
+    const double* __restrict const vDotXs = buffer.vDotX.data();
+    const double* __restrict const masses = buffer.mass.data();
+    const double* __restrict const densities = buffer.density.data();
+    const double* __restrict const pOverRho2s = buffer.pOverRho2.data();
+    const double* __restrict const soundSpeeds = buffer.soundSpeed.data();
+    const double* __restrict const fluids = buffer.fluid.data();
+    const double* __restrict const hydrostatics = buffer.hydrostatic.data();
+    double* __restrict const continuityTerm = buffer.continuity.data();
+    double* __restrict const muTerm = buffer.mu.data();
+    double* __restrict const pressureTerm = buffer.pressure.data();
+    double* __restrict const laminarTerm = buffer.laminar.data();
+    double* __restrict const diffusionTerm = buffer.diffusion.data();
+    double* __restrict const xsphTerm = buffer.xsph.data();
+    const double rhoI = pi.density, pOverRho2I = pi.pressureOverRho2, cI = pi.soundSpeed;
+#pragma omp simd
+    for (std::size_t k = 0; k < pairs; ++k) {
+      const double r2 = r2s[k], vDotX = vDotXs[k], mj = masses[k];
+      const double r = std::sqrt(r2);
+      const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
+      continuityTerm[k] = pairTerms::continuity(mj, vDotX, F);
+      const double mu = av.mu(vDotX, r2);
+      muTerm[k] = std::abs(mu);
+      const double invRhoMean = pairTerms::inverseMeanDensity(rhoI, densities[k]);
+      const double momentum = pairTerms::momentum(models, pOverRho2I, pOverRho2s[k], cI,
+                                                  soundSpeeds[k], av, vDotX, mu, invRhoMean);
+      pressureTerm[k] = pairTerms::pressureForce(mj, momentum, F);
+      [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
+      // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
+      if (models.viscosity == ViscosityModel::laminar)
+        laminarTerm[k] = pairTerms::laminar(mj, coeff.nu, invRhoMean, laplacian);
+      if (models.diffusion != DensityDiffusion::none) {
+        // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
+        // over fluid neighbours (dynamic boundary particles carry no meaningful density
+        // gradient); Fourtakas et al. take the hydrostatic difference out, so that water at
+        // rest is not diffused towards uniform density.
+        double difference = rhoI - densities[k];
+        if (models.diffusion == DensityDiffusion::fourtakas) difference -= hydrostatics[k];
+        diffusionTerm[k] = fluids[k] * (mj / densities[k]) * difference * laplacian;
+      }
+      if (models.xsph == XsphMode::all) xsphTerm[k] = mj * invRhoMean * kernel.W(r);
+      // A weight of 0 or 1 for boundary neighbours, not a select around W.
+      if (models.xsph == XsphMode::fluid)
+        xsphTerm[k] = mj * invRhoMean * (fluids[k] * kernel.W(r));
+    }
+
     Vec<Dim> acc = Vec<Dim>::Zero();
     Vec<Dim> xs = Vec<Dim>::Zero();
     double diffusion = 0.0;
-    for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
-      const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
-      const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
-      const double r2 = xij.squaredNorm();
-      if (r2 >= kernel.support2) continue;  // in the list's skin only
-      const double r = std::sqrt(r2);
-      const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
-      const Vec<Dim> vij = pi.velocity - pj.velocity;
-      const double vDotX = vij.dot(xij);
-      drho += pairTerms::continuity(pj.mass, vDotX, F);
-      const double mu = av.mu(vDotX, r2);
-      maxMu = std::max(maxMu, std::abs(mu));
-      const double invRhoMean = pairTerms::inverseMeanDensity(pi, pj);
-      const double momentum = pairTerms::momentum(models, pi, pj, av, vDotX, mu, invRhoMean);
-      acc -= pairTerms::pressureForce(pj.mass, momentum, F) * xij;
-      [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
-      if (models.viscosity == ViscosityModel::laminar) {
-        // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
-        acc += pairTerms::laminar(pj.mass, coeff.nu, invRhoMean, laplacian) * vij;
+    for (std::size_t k = 0; k < pairs; ++k) {
+      Vec<Dim> xij, vij;
+      for (int a = 0; a < Dim; ++a) {
+        xij[a] = buffer.x[a][k];
+        vij[a] = buffer.v[a][k];
       }
-      if (models.diffusion != DensityDiffusion::none) {
-        // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
-        // over fluid neighbours (a 0/1 weight from the list entry: dynamic boundary particles
-        // carry no meaningful density gradient); Fourtakas et al. take the hydrostatic
-        // difference out, so that water at rest is not diffused towards uniform density.
-        const double fluidNeighbour = NeighbourList<Dim>::isBoundary(*e) ? 0.0 : 1.0;
-        double difference = pi.density - pj.density;
-        if (models.diffusion == DensityDiffusion::fourtakas) {
-          difference -= hydrostaticGradient.dot(xij);
-        }
-        diffusion += fluidNeighbour * (pj.mass / pj.density) * difference * laplacian;
-      }
-      if (models.xsph == XsphMode::all) xs -= (pj.mass * invRhoMean * kernel.W(r)) * vij;
-      if (models.xsph == XsphMode::fluid) {
-        // Boundary neighbours are flagged in the list entry: no lookup of their kind. A weight
-        // of 0 or 1, not a select: the compiler turns a select around W into a branch, which
-        // mispredicts where boundary and fluid neighbours alternate.
-        const double fluidNeighbour = NeighbourList<Dim>::isBoundary(*e) ? 0.0 : 1.0;
-        xs -= (pj.mass * invRhoMean * (fluidNeighbour * kernel.W(r))) * vij;
-      }
+      drho += continuityTerm[k];
+      maxMu = std::max(maxMu, muTerm[k]);
+      acc -= pressureTerm[k] * xij;
+      if (models.viscosity == ViscosityModel::laminar) acc += laminarTerm[k] * vij;
+      if (models.diffusion != DensityDiffusion::none) diffusion += diffusionTerm[k];
+      if (models.xsph != XsphMode::off) xs -= xsphTerm[k] * vij;
     }
     if (models.diffusion != DensityDiffusion::none) drho += 2.0 * coeff.diffusion * diffusion;
     out.densityRate[i] = drho;
     out.maxMu[i] = maxMu;
     out.acceleration[i] = acc + gravity;
     if (models.xsph != XsphMode::off) out.xsph[i] = coeff.xsphEpsilon * xs;
+  }
   }
 }
 

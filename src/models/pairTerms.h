@@ -29,23 +29,33 @@ inline double continuity(double massJ, double vDotX, double F) {
 }
 
 // 1 / rhobar_ij = 2 / (rho_i + rho_j).
+inline double inverseMeanDensity(double rhoI, double rhoJ) {
+  return 2.0 / (rhoI + rhoJ);
+}
 template <int Dim>
 double inverseMeanDensity(const PairState<Dim>& pi, const PairState<Dim>& pj) {
-  return 2.0 / (pi.density + pj.density);
+  return inverseMeanDensity(pi.density, pj.density);
 }
 
 // The momentum equation's bracket P_i/rho_i^2 + P_j/rho_j^2 (+ Pi_ij with artificial viscosity,
 // on approaching pairs only: a select, not a branch); mu = av.mu(vDotX, r2). models.viscosity:
 // a constant of a specialisation, or the generic loop's run-time choice.
-template <typename Models, int Dim>
-double momentum(const Models& models, const PairState<Dim>& pi, const PairState<Dim>& pj,
+// Of the pair's P/rho^2 and sound speeds c (the pair loop's gathered neighbour values).
+template <typename Models>
+double momentum(const Models& models, double pOverRho2I, double pOverRho2J, double cI, double cJ,
                 const ArtificialViscosity& av, double vDotX, double mu, double inverseRhoMean) {
-  double term = pi.pressureOverRho2 + pj.pressureOverRho2;
+  double term = pOverRho2I + pOverRho2J;
   if (models.viscosity == ViscosityModel::artificial) {
-    const double viscous = av.term(mu, pi.soundSpeed + pj.soundSpeed, inverseRhoMean);
+    const double viscous = av.term(mu, cI + cJ, inverseRhoMean);
     term += vDotX < 0.0 ? viscous : 0.0;
   }
   return term;
+}
+template <typename Models, int Dim>
+double momentum(const Models& models, const PairState<Dim>& pi, const PairState<Dim>& pj,
+                const ArtificialViscosity& av, double vDotX, double mu, double inverseRhoMean) {
+  return momentum(models, pi.pressureOverRho2, pj.pressureOverRho2, pi.soundSpeed, pj.soundSpeed,
+                  av, vDotX, mu, inverseRhoMean);
 }
 
 // The pressure (and artificial viscosity) force per unit of x_ij, mass momentum F: with mass

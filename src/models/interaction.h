@@ -4,7 +4,10 @@
 // XSPH, and the pair quantity that limits the time step. It gathers: each particle sums over
 // its own neighbour list and writes only its own rates, so threads never write to the same
 // particle, and the sum order (by neighbour id) is fixed. The pair terms themselves are
-// models/pairTerms.h.
+// models/pairTerms.h. For a fluid particle it runs in three stages (gather the list's pair
+// values, the pair terms over contiguous arrays without a branch, the sums in list order),
+// which give the one-pass loop's results to the bit without its branches (doc/design.md
+// section 7.6).
 //
 // The loop is a template over dimension, kernel and the on/off models (Models: FixedModels, a
 // specialisation whose tests of the models are constants, so an inactive model is not even
@@ -132,7 +135,7 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
     }
 
     // Three stages, each the same arithmetic as one pass over the pairs would do, so the
-    // results are those of that pass to the bit (doc/benchmark.md):
+    // results are those of that pass to the bit (doc/design.md section 7.6):
     // 1. gather: each entry's pair values, the neighbours within the support kept without a
     //    branch (in a disordered flow a test per entry mispredicts at random; on the lattice
     //    of water at rest, as at a benchmark's start, it predicts perfectly);

@@ -45,13 +45,15 @@ double peakMiB() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-// The clock of a bench run: sphFoam's time step (RunTime) without write times, up to endTime
-// (infinite for the timed blocks, which count steps).
+// The clock of a bench run: sphFoam's time step (RunTime) without write times, from the
+// simulation's time up to endTime (infinite for the timed blocks, which count steps).
 template <int Dim>
 RunTime benchClock(const Simulation<Dim>& sim, const RunControl& rc, double endTime) {
   return RunTime(rc, endTime,
-                 {sim.smoothingLength(), sim.equationOfState().c0, sim.viscousStepLimit()});
+                 {sim.smoothingLength(), sim.equationOfState().c0, sim.viscousStepLimit()},
+                 sim.time());
 }
+
 
 // The solver's step as sphFoam takes it, without writing.
 template <int Dim>
@@ -67,6 +69,20 @@ void advanceSteps(Simulation<Dim>& sim, RunTime& clock, long steps) {
   for (long s = 0; s < steps; ++s) step(sim, clock);
 }
 
+// The fastest of `repeats` blocks of `steps` steps (s): the other programs of a shared machine
+// only ever slow a block down, so the minimum is the repeatable figure.
+template <int Dim>
+double fastestBlock(Simulation<Dim>& sim, RunTime& clock, int repeats, long steps) {
+  double fastest = std::numeric_limits<double>::infinity();
+  for (int block = 0; block < repeats; ++block) {
+    const auto start = std::chrono::steady_clock::now();
+    advanceSteps(sim, clock, steps);
+    fastest = std::min(
+        fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return fastest;
+}
+
 template <int Dim>
 BenchResult measure(const BenchCase& c, const geometry::InitialParticles& made,
                     const ModelSettings& models, const Dictionary* motion, const RunControl& rc) {
@@ -80,16 +96,8 @@ BenchResult measure(const BenchCase& c, const geometry::InitialParticles& made,
     Simulation<Dim> sim = makeSimulation();
     RunTime clock = benchClock(sim, rc, std::numeric_limits<double>::infinity());
     advanceSteps(sim, clock, c.warmupSteps);
-    // The fastest of a few blocks of steps: the other programs of a shared machine only ever
-    // slow a block down, so the minimum is the repeatable figure.
     const long buildsBefore = sim.neighbourList().builds();
-    r.wallSeconds = std::numeric_limits<double>::infinity();
-    for (int block = 0; block < c.repeats; ++block) {
-      const auto start = std::chrono::steady_clock::now();
-      advanceSteps(sim, clock, c.steps);
-      r.wallSeconds = std::min(
-          r.wallSeconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
+    r.wallSeconds = fastestBlock(sim, clock, c.repeats, c.steps);
     r.neighbourListBuilds = (sim.neighbourList().builds() - buildsBefore) / c.repeats;
     r.particles = sim.particles().size();
     r.steps = c.steps;
@@ -114,6 +122,14 @@ BenchResult measure(const BenchCase& c, const geometry::InitialParticles& made,
     fs.bedLevel = state.bedLevel;
     fs.threshold = 0.04;
     r.bore = postProcess::trackFront(state, fs).bore;
+
+    // On from there, timed as the blocks at the start are (their first steps from rest run on
+    // a lattice, where every branch of the pair loop predicts; a flow does not).
+    RunTime flowing = benchClock(sim, rc, std::numeric_limits<double>::infinity());
+    advanceSteps(sim, flowing, c.warmupSteps / 5);  // the clock's first step grows to the CFL one
+    r.flowingParticleStepsPerSecond =
+        static_cast<double>(sim.particles().size()) * static_cast<double>(c.steps) /
+        fastestBlock(sim, flowing, c.repeats, c.steps);
   }
   return r;
 }
@@ -152,10 +168,10 @@ BenchResult runCaseIsolated(const BenchCase& c) {
     const BenchResult r = runCase(c);
     // Plain numbers through the pipe; the error text last.
     const std::string text = fmt::format(
-        "{} {:.17g} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {} {:.17g} {:.17g}\n{}", r.particles,
-        r.neighboursPerParticle, r.steps, r.wallSeconds, r.particleStepsPerSecond,
+        "{} {:.17g} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {} {:.17g} {:.17g} {:.17g}\n{}",
+        r.particles, r.neighboursPerParticle, r.steps, r.wallSeconds, r.particleStepsPerSecond,
         r.nanosecondsPerParticleStep, r.peakMemoryMiB, r.bytesPerParticle, r.threads,
-        r.neighbourListBuilds, r.bore, r.boreWallSeconds, r.error);
+        r.neighbourListBuilds, r.bore, r.boreWallSeconds, r.flowingParticleStepsPerSecond, r.error);
     const ssize_t written = write(fds[1], text.data(), text.size());
     _exit(written == static_cast<ssize_t>(text.size()) ? 0 : 1);
   }
@@ -170,7 +186,8 @@ BenchResult runCaseIsolated(const BenchCase& c) {
   std::istringstream in(text);
   if (!(in >> r.particles >> r.neighboursPerParticle >> r.steps >> r.wallSeconds >>
         r.particleStepsPerSecond >> r.nanosecondsPerParticleStep >> r.peakMemoryMiB >>
-        r.bytesPerParticle >> r.threads >> r.neighbourListBuilds >> r.bore >> r.boreWallSeconds)) {
+        r.bytesPerParticle >> r.threads >> r.neighbourListBuilds >> r.bore >> r.boreWallSeconds >>
+        r.flowingParticleStepsPerSecond)) {
     r.error = fmt::format("the benchmark process failed (status {})", status);
     return r;
   }

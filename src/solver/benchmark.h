@@ -36,6 +36,9 @@ struct BenchResult {
   long neighbourListBuilds = 0;
   double bore = -1.0;             // m from the back wall at boreTime (wet bed), -1 if not run
   double boreWallSeconds = 0.0;
+  // Blocks of the same steps timed from the flowing state at boreTime (0 if not run): the rate
+  // a run sees once the water has left the lattice it started on.
+  double flowingParticleStepsPerSecond = 0.0;
   std::string error;              // non-empty if the case failed
 };
 

@@ -53,8 +53,8 @@ RunTime::RunTime(fs::path caseDir, RunControl control, std::optional<FileStamp> 
   nextWriteTime_ = nextMultipleAfter(value_, control_.writeInterval);
 }
 
-RunTime::RunTime(RunControl control, double endTime, RestStep rest)
-    : control_(std::move(control)), rest_(rest) {
+RunTime::RunTime(RunControl control, double endTime, RestStep rest, double startTime)
+    : control_(std::move(control)), rest_(rest), value_(startTime) {
   control_.endTime = endTime;
   control_.stopAt = RunControl::StopAt::endTime;
   control_.runTimeModifiable = false;

@@ -38,9 +38,9 @@ class RunTime {
   // state (a signal, stopAt writeNow, endTime) and it is not on disk yet.
   RunTime(std::filesystem::path caseDir, RunControl control, std::optional<FileStamp> stamp,
           double startTime, long startIndex, RestStep rest, std::function<void()> write);
-  // A clock without a case (sphBench): from 0 to endTime (infinite: no end) with the control's
-  // time step; no controlDict re-read, no signals, no write times.
-  RunTime(RunControl control, double endTime, RestStep rest);
+  // A clock without a case (sphBench): from startTime to endTime (infinite: no end) with the
+  // control's time step; no controlDict re-read, no signals, no write times.
+  RunTime(RunControl control, double endTime, RestStep rest, double startTime = 0.0);
 
   const RunControl& control() const { return control_; }
   double value() const { return value_; }

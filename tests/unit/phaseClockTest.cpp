@@ -13,8 +13,8 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(PhaseClock, InnerScopesAreTakenOutOfTheOuterOne) {
+  const auto start = PhaseClock::Clock::now();  // before the clock starts
   PhaseClock clock;
-  const auto start = PhaseClock::Clock::now();
   {
     const auto step = clock.time(Phase::update);
     {
@@ -31,8 +31,8 @@ TEST(PhaseClock, InnerScopesAreTakenOutOfTheOuterOne) {
   EXPECT_GE(clock.seconds(Phase::neighbourSearch), 0.040);
   EXPECT_GE(clock.seconds(Phase::forces), 0.020);
   EXPECT_LT(clock.seconds(Phase::update), clock.seconds(Phase::forces));
-  // Every moment is charged to exactly one phase.
-  EXPECT_LE(clock.total(), wall);
+  // Every moment is charged to exactly one phase (the total to the rounding of its sum).
+  EXPECT_LE(clock.total(), wall + 1e-9);
   EXPECT_GE(clock.total(), clock.seconds(Phase::neighbourSearch) + clock.seconds(Phase::forces));
 }
 

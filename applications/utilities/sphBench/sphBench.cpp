@@ -210,9 +210,9 @@ int main(int argc, char** argv) {
     }
     std::vector<BenchResult> results;
     const std::string header = fmt::format(
-        "{:<22} {:<14} {:>9} {:>7} {:>6} {:>8} {:>12} {:>9} {:>9} {:>8} {:>7} {:>8} {:>9}", "case",
-        "models", "particles", "nbrs", "steps", "wall s", "p-steps/s", "ns/p-step", "peak MiB",
-        "B/part", "threads", "bore m", "bore wall");
+        "{:<22} {:<14} {:>9} {:>7} {:>6} {:>8} {:>12} {:>9} {:>9} {:>8} {:>7} {:>8} {:>9} {:>12}",
+        "case", "models", "particles", "nbrs", "steps", "wall s", "p-steps/s", "ns/p-step",
+        "peak MiB", "B/part", "threads", "bore m", "bore wall", "flowing");
     bool failed = false;
     fmt::print("{}\n", header);
     // Passes over all cases, each case in a fresh process every pass: a slow spell of a
@@ -234,18 +234,21 @@ int main(int argc, char** argv) {
           continue;
         }
         if (pass == 0 || r.wallSeconds < best.wallSeconds) {
-          const double bore = best.bore, boreWall = best.boreWallSeconds;
+          const double bore = best.bore, boreWall = best.boreWallSeconds,
+                       flowing = best.flowingParticleStepsPerSecond;
           best = r;
-          if (pass > 0) {
+          if (pass > 0) {  // the bore run and the flowing blocks after it: the first pass's
             best.bore = bore;
             best.boreWallSeconds = boreWall;
+            best.flowingParticleStepsPerSecond = flowing;
           }
         }
-        fmt::print("{:<22} {:<14} {:>9} {:>7.1f} {:>6} {:>8.3f} {:>12.4g} {:>9.1f} {:>9.1f} {:>8.0f} {:>7} {:>8} {:>9}\n",
+        fmt::print("{:<22} {:<14} {:>9} {:>7.1f} {:>6} {:>8.3f} {:>12.4g} {:>9.1f} {:>9.1f} {:>8.0f} {:>7} {:>8} {:>9} {:>12}\n",
                    c.name, c.variant, r.particles, r.neighboursPerParticle, r.steps, r.wallSeconds,
                    r.particleStepsPerSecond, r.nanosecondsPerParticleStep, r.peakMemoryMiB,
                    r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"),
-                   r.bore < 0 ? std::string("-") : fmt::format("{:.1f}", r.boreWallSeconds));
+                   r.bore < 0 ? std::string("-") : fmt::format("{:.1f}", r.boreWallSeconds),
+                   fmtOr(r.flowingParticleStepsPerSecond, "{:.4g}", 0.0));
         std::fflush(stdout);
       }
     }
@@ -254,28 +257,34 @@ int main(int argc, char** argv) {
     std::string csv =
         "case,scene,dx,models,particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,"
         "ns_per_particle_step,peak_MiB,bytes_per_particle,threads,build,neighbour_list_builds,"
-        "bore_m,bore_time_s,bore_wall_s\n";
+        "bore_m,bore_time_s,bore_wall_s,flowing_particle_steps_per_s\n";
     std::string md = fmt::format(
         "# sphBench results ({} build, {} evaluations per step)\n\n"
         "| case | models | particles | neighbours | steps | wall s | particle-steps/s | ns/particle-step "
-        "| peak MiB | bytes/particle | threads | bore at {} s (m) |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| peak MiB | bytes/particle | threads | bore at {} s (m) | flowing from there |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         SPH_BUILD_TYPE, 2, quick ? 0.05 : 0.3);
     for (std::size_t k = 0; k < cases.size(); ++k) {
       const BenchCase& c = cases[k];
       const BenchResult& r = results[k];
       if (!r.error.empty()) continue;
-      csv += fmt::format("{},{},{},{},{},{:.2f},{},{:.4f},{:.6g},{:.2f},{:.1f},{:.0f},{},{},{},{},{},{:.2f}\n",
+      csv += fmt::format("{},{},{},{},{},{:.2f},{},{:.4f},{:.6g},{:.2f},{:.1f},{:.0f},{},{},{},{},{},{:.2f},{}\n",
                          c.name, c.scene, c.dx, c.variant, r.particles, r.neighboursPerParticle,
                          r.steps, r.wallSeconds, r.particleStepsPerSecond,
                          r.nanosecondsPerParticleStep, r.peakMemoryMiB, r.bytesPerParticle,
                          r.threads, SPH_BUILD_TYPE, r.neighbourListBuilds,
                          r.bore < 0 ? std::string() : fmt::format("{:.5f}", r.bore), c.boreTime,
-                         r.boreWallSeconds);
-      md += fmt::format("| {} | {} | {} | {:.1f} | {} | {:.3f} | {:.3g} M | {:.0f} | {:.0f} | {:.0f} | {} | {} |\n",
+                         r.boreWallSeconds,
+                         r.flowingParticleStepsPerSecond > 0
+                             ? fmt::format("{:.6g}", r.flowingParticleStepsPerSecond)
+                             : std::string());
+      md += fmt::format("| {} | {} | {} | {:.1f} | {} | {:.3f} | {:.3g} M | {:.0f} | {:.0f} | {:.0f} | {} | {} | {} |\n",
                         c.name, c.variant, r.particles, r.neighboursPerParticle, r.steps,
                         r.wallSeconds, r.particleStepsPerSecond / 1e6, r.nanosecondsPerParticleStep,
-                        r.peakMemoryMiB, r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"));
+                        r.peakMemoryMiB, r.bytesPerParticle, r.threads, fmtOr(r.bore, "{:.4f}"),
+                        r.flowingParticleStepsPerSecond > 0
+                            ? fmt::format("{:.3g} M", r.flowingParticleStepsPerSecond / 1e6)
+                            : std::string("-"));
     }
     // The tutorial end to end last, on the machine as the blocks found it.
     if (!args.found("modelCost") && *sph::compiled::removedModel == '\0' &&

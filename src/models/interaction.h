@@ -34,6 +34,14 @@
 #include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
 
+
+// The processors a vectorised loop is compiled for (x86-64 with g++: chosen at run time).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SPH_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define SPH_VECTOR_CLONES
+#endif
+
 namespace sph {
 
 template <int Dim>
@@ -70,25 +78,101 @@ Models modelsOf(const compiled::RuntimeModels& runtime) {
 }
 
 // The pair values of one fluid particle's list, gathered into contiguous arrays (structure of
-// arrays) for the pair terms' loop; grown to the longest list and reused.
+// arrays) for the pair terms' loop; grown to the longest list and reused. The pair terms are
+// computed for whole vectors of `lanes` pairs, the lanes past the last pair on whatever the
+// buffer holds there (finite values: the skin's entries, or a neighbour of water at rest as
+// the arrays start out) and never summed: a vector loop's scalar remainder would bring back
+// the branches that stage 2 is there to avoid.
 template <int Dim>
 struct PairBuffer {
+  static constexpr std::size_t lanes = 8;  // AVX-512's doubles
+
+  // n rounded up to whole vectors.
+  static std::size_t padded(std::size_t n) { return (n + lanes - 1) / lanes * lanes; }
+
   std::array<std::vector<double>, Dim> x, v;  // x_ij, v_ij
   std::vector<double> r2, vDotX, mass, density, pOverRho2, soundSpeed, fluid, hydrostatic;
   std::vector<double> continuity, mu, pressure, laminar, diffusion, xsph;  // the pair terms
 
   void reserve(std::size_t entries) {
-    if (r2.size() >= entries) return;
+    const std::size_t size = padded(entries);
+    if (r2.size() >= size) return;
     for (int a = 0; a < Dim; ++a) {
-      x[a].resize(entries);
-      v[a].resize(entries);
+      x[a].resize(size);
+      v[a].resize(size);
     }
-    for (std::vector<double>* array : {&r2, &vDotX, &mass, &density, &pOverRho2, &soundSpeed,
-                                       &fluid, &hydrostatic, &continuity, &mu, &pressure,
-                                       &laminar, &diffusion, &xsph})
-      array->resize(entries);
+    // New lanes as a neighbour at rest beyond the support: finite terms, all zero.
+    r2.resize(size, 1.0);
+    density.resize(size, 1.0);
+    mass.resize(size, 1.0);
+    for (std::vector<double>* array : {&vDotX, &pOverRho2, &soundSpeed, &fluid, &hydrostatic,
+                                       &continuity, &mu, &pressure, &laminar, &diffusion, &xsph})
+      array->resize(size);
   }
 };
+
+// The fluid particle's own values that its pair terms read.
+struct PairTermsOwn {
+  double density, pressureOverRho2, soundSpeed;
+};
+
+// Stage 2 of the pair loop (computeRates): the pair terms of one fluid particle's `pairs`
+// gathered neighbours, a loop without branches that the compiler vectorises. On x86-64 it is
+// compiled for AVX-512, AVX2 and the baseline (SSE2), and the processor's best is chosen at run
+// time (g++'s target_clones): wider vectors of the same IEEE operations, the same bits
+// (doc/design.md section 7.6).
+template <int Dim, typename Kernel, typename Models>
+SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t pairs, const PairTermsOwn i,
+                                   const Kernel& kernel, const ArtificialViscosity& av,
+                                   const Models& models, double nu) {
+  // (Restrict: the arrays do not overlap, which lets the compiler vectorise the loop.)
+  const double* __restrict const r2s = buffer.r2.data();
+  const double* __restrict const vDotXs = buffer.vDotX.data();
+  const double* __restrict const masses = buffer.mass.data();
+  const double* __restrict const densities = buffer.density.data();
+  const double* __restrict const pOverRho2s = buffer.pOverRho2.data();
+  const double* __restrict const soundSpeeds = buffer.soundSpeed.data();
+  const double* __restrict const fluids = buffer.fluid.data();
+  const double* __restrict const hydrostatics = buffer.hydrostatic.data();
+  double* __restrict const continuityTerm = buffer.continuity.data();
+  double* __restrict const muTerm = buffer.mu.data();
+  double* __restrict const pressureTerm = buffer.pressure.data();
+  double* __restrict const laminarTerm = buffer.laminar.data();
+  double* __restrict const diffusionTerm = buffer.diffusion.data();
+  double* __restrict const xsphTerm = buffer.xsph.data();
+  const double rhoI = i.density, pOverRho2I = i.pressureOverRho2, cI = i.soundSpeed;
+  const std::size_t vectors = PairBuffer<Dim>::padded(pairs);
+#pragma omp simd
+  for (std::size_t k = 0; k < vectors; ++k) {
+    const double r2 = r2s[k], vDotX = vDotXs[k], mj = masses[k];
+    const double r = std::sqrt(r2);
+    const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
+    continuityTerm[k] = pairTerms::continuity(mj, vDotX, F);
+    const double mu = av.mu(vDotX, r2);
+    muTerm[k] = std::abs(mu);
+    const double invRhoMean = pairTerms::inverseMeanDensity(rhoI, densities[k]);
+    const double momentum = pairTerms::momentum(models, pOverRho2I, pOverRho2s[k], cI,
+                                                soundSpeeds[k], av, vDotX, mu, invRhoMean);
+    pressureTerm[k] = pairTerms::pressureForce(mj, momentum, F);
+    [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
+    // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
+    if (models.viscosity == ViscosityModel::laminar)
+      laminarTerm[k] = pairTerms::laminar(mj, nu, invRhoMean, laplacian);
+    if (models.diffusion != DensityDiffusion::none) {
+      // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
+      // over fluid neighbours (dynamic boundary particles carry no meaningful density
+      // gradient); Fourtakas et al. take the hydrostatic difference out, so that water at
+      // rest is not diffused towards uniform density.
+      double difference = rhoI - densities[k];
+      if (models.diffusion == DensityDiffusion::fourtakas) difference -= hydrostatics[k];
+      diffusionTerm[k] = fluids[k] * (mj / densities[k]) * difference * laplacian;
+    }
+    if (models.xsph == XsphMode::all) xsphTerm[k] = mj * invRhoMean * kernel.W(r);
+    // A weight of 0 or 1 for boundary neighbours, not a select around W.
+    if (models.xsph == XsphMode::fluid)
+      xsphTerm[k] = mj * invRhoMean * (fluids[k] * kernel.W(r));
+  }
+}
 
 // Models: compiled::FixedModels<...> (models.x are constants; `runtime` is not read) or
 // compiled::RuntimeModels (models = runtime).
@@ -169,52 +253,8 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
       pairs += r2 < kernel.support2;
     }
 
-    // (Restrict: the arrays do not overlap, which lets the compiler vectorise the loop.)
-    const double* __restrict const r2s = buffer.r2.data();
-    const double* __restrict const vDotXs = buffer.vDotX.data();
-    const double* __restrict const masses = buffer.mass.data();
-    const double* __restrict const densities = buffer.density.data();
-    const double* __restrict const pOverRho2s = buffer.pOverRho2.data();
-    const double* __restrict const soundSpeeds = buffer.soundSpeed.data();
-    const double* __restrict const fluids = buffer.fluid.data();
-    const double* __restrict const hydrostatics = buffer.hydrostatic.data();
-    double* __restrict const continuityTerm = buffer.continuity.data();
-    double* __restrict const muTerm = buffer.mu.data();
-    double* __restrict const pressureTerm = buffer.pressure.data();
-    double* __restrict const laminarTerm = buffer.laminar.data();
-    double* __restrict const diffusionTerm = buffer.diffusion.data();
-    double* __restrict const xsphTerm = buffer.xsph.data();
-    const double rhoI = pi.density, pOverRho2I = pi.pressureOverRho2, cI = pi.soundSpeed;
-#pragma omp simd
-    for (std::size_t k = 0; k < pairs; ++k) {
-      const double r2 = r2s[k], vDotX = vDotXs[k], mj = masses[k];
-      const double r = std::sqrt(r2);
-      const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
-      continuityTerm[k] = pairTerms::continuity(mj, vDotX, F);
-      const double mu = av.mu(vDotX, r2);
-      muTerm[k] = std::abs(mu);
-      const double invRhoMean = pairTerms::inverseMeanDensity(rhoI, densities[k]);
-      const double momentum = pairTerms::momentum(models, pOverRho2I, pOverRho2s[k], cI,
-                                                  soundSpeeds[k], av, vDotX, mu, invRhoMean);
-      pressureTerm[k] = pairTerms::pressureForce(mj, momentum, F);
-      [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
-      // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
-      if (models.viscosity == ViscosityModel::laminar)
-        laminarTerm[k] = pairTerms::laminar(mj, coeff.nu, invRhoMean, laplacian);
-      if (models.diffusion != DensityDiffusion::none) {
-        // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
-        // over fluid neighbours (dynamic boundary particles carry no meaningful density
-        // gradient); Fourtakas et al. take the hydrostatic difference out, so that water at
-        // rest is not diffused towards uniform density.
-        double difference = rhoI - densities[k];
-        if (models.diffusion == DensityDiffusion::fourtakas) difference -= hydrostatics[k];
-        diffusionTerm[k] = fluids[k] * (mj / densities[k]) * difference * laplacian;
-      }
-      if (models.xsph == XsphMode::all) xsphTerm[k] = mj * invRhoMean * kernel.W(r);
-      // A weight of 0 or 1 for boundary neighbours, not a select around W.
-      if (models.xsph == XsphMode::fluid)
-        xsphTerm[k] = mj * invRhoMean * (fluids[k] * kernel.W(r));
-    }
+    pairTermsOf<Dim, Kernel, Models>(buffer, pairs, {pi.density, pi.pressureOverRho2, pi.soundSpeed},
+                                     kernel, av, models, coeff.nu);
 
     Vec<Dim> acc = Vec<Dim>::Zero();
     Vec<Dim> xs = Vec<Dim>::Zero();
@@ -225,12 +265,12 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
         xij[a] = buffer.x[a][k];
         vij[a] = buffer.v[a][k];
       }
-      drho += continuityTerm[k];
-      maxMu = std::max(maxMu, muTerm[k]);
-      acc -= pressureTerm[k] * xij;
-      if (models.viscosity == ViscosityModel::laminar) acc += laminarTerm[k] * vij;
-      if (models.diffusion != DensityDiffusion::none) diffusion += diffusionTerm[k];
-      if (models.xsph != XsphMode::off) xs -= xsphTerm[k] * vij;
+      drho += buffer.continuity[k];
+      maxMu = std::max(maxMu, buffer.mu[k]);
+      acc -= buffer.pressure[k] * xij;
+      if (models.viscosity == ViscosityModel::laminar) acc += buffer.laminar[k] * vij;
+      if (models.diffusion != DensityDiffusion::none) diffusion += buffer.diffusion[k];
+      if (models.xsph != XsphMode::off) xs -= buffer.xsph[k] * vij;
     }
     if (models.diffusion != DensityDiffusion::none) drho += 2.0 * coeff.diffusion * diffusion;
     out.densityRate[i] = drho;

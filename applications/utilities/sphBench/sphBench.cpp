@@ -177,7 +177,9 @@ int main(int argc, char** argv) {
         argc, argv, "sphBench",
         "Benchmarks the solver on the wet-bed dam break, the still-water tank and a 3D block of "
         "water: particle-steps per second, memory, the cost of each optional model, and the bore "
-        "position at t = 0.3 s at each resolution. Writes results.csv and results.md.",
+        "position at t = 0.3 s at each resolution with the rate of the flow from there; last, the "
+        "wetDamBreak tutorial end to end with sphFoam's time per phase. Writes results.csv, "
+        "results.md and endToEnd.csv.",
         {{"quick", "", "a short run of every code path (seconds; what CI runs)"},
          {"modelCost", "", "only the rows of the model costs (wet bed, each model on and off)"},
          {"only", "LABEL",
@@ -206,7 +208,8 @@ int main(int argc, char** argv) {
     if (args.found("only")) {
       const std::string only = args.value("only");
       std::erase_if(cases, [&](const BenchCase& c) { return c.variant != only && c.name != only; });
-      if (cases.empty() && only != "end to end") throw sph::InputError(fmt::format("-only: no rows labelled '{}'", only));
+      if (cases.empty() && only != "end to end")
+        throw sph::InputError(fmt::format("-only: no rows labelled '{}'", only));
     }
     std::vector<BenchResult> results;
     const std::string header = fmt::format(

@@ -2,10 +2,13 @@
 // specialised: models/compiledModels.h) gives the same rates, to the bit, as a specialisation
 // of the same models, for every combination of viscosity, XSPH and density diffusion: both
 // evaluate the same pair terms in the same order; only the tests of the models differ
-// (constants in a specialisation, branches in the generic loop). And selectRates picks a
+// (constants in a specialisation, branches in the generic loop). Both give the rates of the
+// one-pass loop that their three stages replaced, to the bit. And selectRates picks a
 // specialisation where there is one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "kernels/kernels.h"
@@ -95,6 +98,93 @@ TEST(InteractionFallback, GenericLoopEqualsEverySpecialisationToTheBit) {
     compiled::forEachValue(compiled::XsphModes{}, [&]<XsphMode X>() {
       compiled::forEachValue(compiled::DensityDiffusions{}, [&]<DensityDiffusion D>() {
         expectGenericEqualsSpecialised<V, X, D>(block);
+      });
+    });
+  });
+}
+
+// The one-pass pair loop that the interaction loop's three stages replaced (doc/design.md
+// section 7.6), scalar, for the fluid particles: each pair's terms evaluated and summed in list
+// order. The three stages must give its rates to the bit, whatever vector width the processor
+// picked for their pair terms.
+template <typename Models>
+void onePassFluidRates(const RandomBlock& block, const compiled::RuntimeModels& runtime,
+                       std::size_t i, double& drho, double& maxMu, Vec<2>& acc, Vec<2>& xs) {
+  const Models models = modelsOf<Models>(runtime);
+  const InteractionCoefficients coeff{RandomBlock::h, 0.08, 0.1, 0.5, 1e-6,
+                                      0.1 * RandomBlock::h * 20.0, 1000.0 / 400.0};
+  const CubicSpline<2> kernel(coeff.h);
+  const ArtificialViscosity av(coeff.alpha, coeff.beta, coeff.h);
+  const Vec<2> hydrostaticGradient = coeff.hydrostatic * Vec<2>(0.0, -9.81);
+  const PairState<2>& pi = block.state[i];
+  drho = 0.0;
+  maxMu = 0.0;
+  acc = xs = Vec<2>::Zero();
+  double diffusion = 0.0;
+  for (const std::uint32_t* e = block.list.begin(i); e != block.list.end(i); ++e) {
+    const PairState<2>& pj = block.state[NeighbourList<2>::index(*e)];
+    const Vec<2> xij = pi.position - (pj.position + block.list.shift(*e));
+    const double r2 = xij.squaredNorm();
+    if (r2 >= kernel.support2) continue;
+    const double r = std::sqrt(r2);
+    const double F = kernel.gradFactor(r);
+    const Vec<2> vij = pi.velocity - pj.velocity;
+    const double vDotX = vij.dot(xij);
+    drho += pairTerms::continuity(pj.mass, vDotX, F);
+    const double mu = av.mu(vDotX, r2);
+    maxMu = std::max(maxMu, std::abs(mu));
+    const double invRhoMean = pairTerms::inverseMeanDensity(pi, pj);
+    const double momentum = pairTerms::momentum(models, pi, pj, av, vDotX, mu, invRhoMean);
+    acc -= pairTerms::pressureForce(pj.mass, momentum, F) * xij;
+    const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
+    if (models.viscosity == ViscosityModel::laminar)
+      acc += pairTerms::laminar(pj.mass, coeff.nu, invRhoMean, laplacian) * vij;
+    const double fluidNeighbour = NeighbourList<2>::isBoundary(*e) ? 0.0 : 1.0;
+    if (models.diffusion != DensityDiffusion::none) {
+      double difference = pi.density - pj.density;
+      if (models.diffusion == DensityDiffusion::fourtakas)
+        difference -= hydrostaticGradient.dot(xij);
+      diffusion += fluidNeighbour * (pj.mass / pj.density) * difference * laplacian;
+    }
+    if (models.xsph == XsphMode::all) xs -= (pj.mass * invRhoMean * kernel.W(r)) * vij;
+    if (models.xsph == XsphMode::fluid)
+      xs -= (pj.mass * invRhoMean * (fluidNeighbour * kernel.W(r))) * vij;
+  }
+  if (models.diffusion != DensityDiffusion::none) drho += 2.0 * coeff.diffusion * diffusion;
+  acc += Vec<2>(0.0, -9.81);
+  xs *= coeff.xsphEpsilon;
+}
+
+template <ViscosityModel V, XsphMode X, DensityDiffusion D>
+void expectOnePassBits(const RandomBlock& block) {
+  SCOPED_TRACE(::testing::Message() << "viscosity " << static_cast<int>(V) << ", xsph "
+                                    << static_cast<int>(X) << ", diffusion "
+                                    << static_cast<int>(D));
+  const compiled::RuntimeModels runtime{V, X, D};
+  const Rates<2> rates = block.rates<compiled::FixedModels<V, X, D>>(runtime);
+  int fluid = 0;
+  for (std::size_t i = 0; i < block.p.size(); ++i) {
+    if (block.p.kind[i] != Kind::fluid) continue;
+    ++fluid;
+    double drho, maxMu;
+    Vec<2> acc, xs;
+    onePassFluidRates<compiled::FixedModels<V, X, D>>(block, runtime, i, drho, maxMu, acc, xs);
+    ASSERT_EQ(rates.densityRate[i], drho) << "particle " << i;
+    ASSERT_EQ(rates.maxMu[i], maxMu) << "particle " << i;
+    ASSERT_EQ(rates.acceleration[i], acc) << "particle " << i;
+    if (X != XsphMode::off) ASSERT_EQ(rates.xsph[i], xs) << "particle " << i;
+  }
+  EXPECT_EQ(fluid, 200);
+}
+
+// On the disordered block (jittered positions, random velocities and densities), where every
+// select of the pair terms goes both ways.
+TEST(InteractionFallback, ThreeStagesGiveTheOnePassLoopsBits) {
+  const RandomBlock block;
+  compiled::forEachValue(compiled::Viscosities{}, [&]<ViscosityModel V>() {
+    compiled::forEachValue(compiled::XsphModes{}, [&]<XsphMode X>() {
+      compiled::forEachValue(compiled::DensityDiffusions{}, [&]<DensityDiffusion D>() {
+        expectOnePassBits<V, X, D>(block);
       });
     });
   });

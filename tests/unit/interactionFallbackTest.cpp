@@ -62,21 +62,38 @@ struct RandomBlock {
     packState(p.position, p.velocity, p.density, p, Tait(1000.0, 7.0, 20.0), state);
   }
 
+  static InteractionCoefficients coefficients() {
+    return {h, 0.08, 0.1, 0.5, 1e-6, 0.1 * h * 20.0, 1000.0 / 400.0};
+  }
+  static Vec<2> gravity() { return Vec<2>(0.0, -9.81); }
+
   template <typename Models>
   Rates<2> rates(const compiled::RuntimeModels& runtime) const {
-    const InteractionCoefficients coeff{h, 0.08, 0.1, 0.5, 1e-6, 0.1 * h * 20.0, 1000.0 / 400.0};
     Rates<2> out;
-    computeRates<2, CubicSpline<2>, Models>(state, p.kind, list, coeff, runtime,
-                                             Vec<2>(0.0, -9.81), out);
+    computeRates<2, CubicSpline<2>, Models>(state, p.kind, list, coefficients(), runtime,
+                                             gravity(), out);
     return out;
   }
 };
 
+// f.template operator()<V, X, D>() for every combination of the models, with the combination
+// in the failure messages.
+template <typename F>
+void forEachCombination(F&& f) {
+  compiled::forEachValue(compiled::Viscosities{}, [&]<ViscosityModel V>() {
+    compiled::forEachValue(compiled::XsphModes{}, [&]<XsphMode X>() {
+      compiled::forEachValue(compiled::DensityDiffusions{}, [&]<DensityDiffusion D>() {
+        SCOPED_TRACE(::testing::Message() << "viscosity " << static_cast<int>(V) << ", xsph "
+                                          << static_cast<int>(X) << ", diffusion "
+                                          << static_cast<int>(D));
+        f.template operator()<V, X, D>();
+      });
+    });
+  });
+}
+
 template <ViscosityModel V, XsphMode X, DensityDiffusion D>
 void expectGenericEqualsSpecialised(const RandomBlock& block) {
-  SCOPED_TRACE(::testing::Message() << "viscosity " << static_cast<int>(V) << ", xsph "
-                                    << static_cast<int>(X) << ", diffusion "
-                                    << static_cast<int>(D));
   const compiled::RuntimeModels runtime{V, X, D};
   const Rates<2> fixed = block.rates<compiled::FixedModels<V, X, D>>(runtime);
   const Rates<2> generic = block.rates<compiled::RuntimeModels>(runtime);
@@ -94,12 +111,8 @@ void expectGenericEqualsSpecialised(const RandomBlock& block) {
 
 TEST(InteractionFallback, GenericLoopEqualsEverySpecialisationToTheBit) {
   const RandomBlock block;
-  compiled::forEachValue(compiled::Viscosities{}, [&]<ViscosityModel V>() {
-    compiled::forEachValue(compiled::XsphModes{}, [&]<XsphMode X>() {
-      compiled::forEachValue(compiled::DensityDiffusions{}, [&]<DensityDiffusion D>() {
-        expectGenericEqualsSpecialised<V, X, D>(block);
-      });
-    });
+  forEachCombination([&]<ViscosityModel V, XsphMode X, DensityDiffusion D>() {
+    expectGenericEqualsSpecialised<V, X, D>(block);
   });
 }
 
@@ -111,11 +124,10 @@ template <typename Models>
 void onePassFluidRates(const RandomBlock& block, const compiled::RuntimeModels& runtime,
                        std::size_t i, double& drho, double& maxMu, Vec<2>& acc, Vec<2>& xs) {
   const Models models = modelsOf<Models>(runtime);
-  const InteractionCoefficients coeff{RandomBlock::h, 0.08, 0.1, 0.5, 1e-6,
-                                      0.1 * RandomBlock::h * 20.0, 1000.0 / 400.0};
+  const InteractionCoefficients coeff = RandomBlock::coefficients();
   const CubicSpline<2> kernel(coeff.h);
   const ArtificialViscosity av(coeff.alpha, coeff.beta, coeff.h);
-  const Vec<2> hydrostaticGradient = coeff.hydrostatic * Vec<2>(0.0, -9.81);
+  const Vec<2> hydrostaticGradient = coeff.hydrostatic * RandomBlock::gravity();
   const PairState<2>& pi = block.state[i];
   drho = 0.0;
   maxMu = 0.0;
@@ -151,15 +163,12 @@ void onePassFluidRates(const RandomBlock& block, const compiled::RuntimeModels& 
       xs -= (pj.mass * invRhoMean * (fluidNeighbour * kernel.W(r))) * vij;
   }
   if (models.diffusion != DensityDiffusion::none) drho += 2.0 * coeff.diffusion * diffusion;
-  acc += Vec<2>(0.0, -9.81);
+  acc += RandomBlock::gravity();
   xs *= coeff.xsphEpsilon;
 }
 
 template <ViscosityModel V, XsphMode X, DensityDiffusion D>
 void expectOnePassBits(const RandomBlock& block) {
-  SCOPED_TRACE(::testing::Message() << "viscosity " << static_cast<int>(V) << ", xsph "
-                                    << static_cast<int>(X) << ", diffusion "
-                                    << static_cast<int>(D));
   const compiled::RuntimeModels runtime{V, X, D};
   const Rates<2> rates = block.rates<compiled::FixedModels<V, X, D>>(runtime);
   int fluid = 0;
@@ -181,12 +190,8 @@ void expectOnePassBits(const RandomBlock& block) {
 // select of the pair terms goes both ways.
 TEST(InteractionFallback, ThreeStagesGiveTheOnePassLoopsBits) {
   const RandomBlock block;
-  compiled::forEachValue(compiled::Viscosities{}, [&]<ViscosityModel V>() {
-    compiled::forEachValue(compiled::XsphModes{}, [&]<XsphMode X>() {
-      compiled::forEachValue(compiled::DensityDiffusions{}, [&]<DensityDiffusion D>() {
-        expectOnePassBits<V, X, D>(block);
-      });
-    });
+  forEachCombination([&]<ViscosityModel V, XsphMode X, DensityDiffusion D>() {
+    expectOnePassBits<V, X, D>(block);
   });
 }
 

@@ -17,7 +17,6 @@
 // The instantiations live in interaction<Dim>D<Kernel>.cpp, one file per dimension and kernel
 // so that they compile in parallel.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <type_traits>
 #include <vector>
@@ -33,7 +32,6 @@
 #include "models/rates.h"
 #include "neighbours/neighbourList.h"
 #include "particles/particleSet.h"
-
 
 // The processors a vectorised loop is compiled for (x86-64 with g++: chosen at run time).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
@@ -77,37 +75,55 @@ Models modelsOf(const compiled::RuntimeModels& runtime) {
   }
 }
 
-// The pair values of one fluid particle's list, gathered into contiguous arrays (structure of
-// arrays) for the pair terms' loop; grown to the longest list and reused. The pair terms are
-// computed for whole vectors of `lanes` pairs, the lanes past the last pair on whatever the
-// buffer holds there (finite values: the skin's entries, or a neighbour of water at rest as
-// the arrays start out) and never summed: a vector loop's scalar remainder would bring back
-// the branches that stage 2 is there to avoid.
+// One fluid particle's list entries, their pair values gathered (stage 1) and their pair
+// terms (stage 2); grown to the longest list and reused. Blocks of `lanes` entries, each block
+// holding every field's `lanes` values in a row: stage 1 writes an entry's fields through one
+// pointer at fixed offsets (one array per field ran out of registers: their pointers were
+// reloaded at every store), stage 2 works on whole vectors of a field. Stages 1 and 2 cover
+// whole blocks, the lanes past the last entry on whatever the buffer holds there (finite
+// values: an earlier list's, or a neighbour at rest beyond the support as the buffer starts
+// out) and never summed: a vector loop's scalar remainder would bring back the branches that
+// the stages are there to avoid.
 template <int Dim>
 struct PairBuffer {
   static constexpr std::size_t lanes = 8;  // AVX-512's doubles
+  // The fields of a pair: its values (x_ij, v_ij, ...), then its terms (continuity, ...).
+  enum Field : std::size_t {
+    x = 0,
+    v = Dim,
+    mass = 2 * Dim,
+    density,
+    pOverRho2,
+    soundSpeed,
+    fluid,
+    hydrostatic,
+    continuity,
+    mu,
+    pressure,
+    laminar = pressure + Dim,
+    diffusion = laminar + Dim,
+    xsph,
+    fields = xsph + Dim
+  };
+  static constexpr std::size_t blockSize = fields * lanes;
 
-  // n rounded up to whole vectors.
-  static std::size_t padded(std::size_t n) { return (n + lanes - 1) / lanes * lanes; }
+  // Whole blocks for n pairs.
+  static std::size_t blocks(std::size_t n) { return (n + lanes - 1) / lanes; }
 
-  std::array<std::vector<double>, Dim> x, v;  // x_ij, v_ij
-  std::vector<double> r2, vDotX, mass, density, pOverRho2, soundSpeed, fluid, hydrostatic;
-  std::vector<double> continuity, mu, pressure, laminar, diffusion, xsph;  // the pair terms
+  // Pair k's fields, field f at [f * lanes].
+  double* pair(std::size_t k) { return values.data() + k / lanes * blockSize + k % lanes; }
+
+  std::vector<double> values;
 
   void reserve(std::size_t entries) {
-    const std::size_t size = padded(entries);
-    if (r2.size() >= size) return;
-    for (int a = 0; a < Dim; ++a) {
-      x[a].resize(size);
-      v[a].resize(size);
-    }
+    const std::size_t size = blocks(entries) * blockSize;
+    if (values.size() >= size) return;
+    const std::size_t from = values.size() / blockSize;
+    values.resize(size, 0.0);
     // New lanes as a neighbour at rest beyond the support: finite terms, all zero.
-    r2.resize(size, 1.0);
-    density.resize(size, 1.0);
-    mass.resize(size, 1.0);
-    for (std::vector<double>* array : {&vDotX, &pOverRho2, &soundSpeed, &fluid, &hydrostatic,
-                                       &continuity, &mu, &pressure, &laminar, &diffusion, &xsph})
-      array->resize(size);
+    for (std::size_t block = from; block < size / blockSize; ++block)
+      for (std::size_t f : {std::size_t{x}, std::size_t{density}, std::size_t{mass}})
+        for (std::size_t l = 0; l < lanes; ++l) values[block * blockSize + f * lanes + l] = 1.0;
   }
 };
 
@@ -116,61 +132,76 @@ struct PairTermsOwn {
   double density, pressureOverRho2, soundSpeed;
 };
 
-// Stage 2 of the pair loop (computeRates): the pair terms of one fluid particle's `pairs`
-// gathered neighbours, a loop without branches that the compiler vectorises. On x86-64 it is
+// Stage 2 of the pair loop (computeRates): the pair terms of one fluid particle's `entries`
+// gathered list entries, a loop without branches that the compiler vectorises. On x86-64 it is
 // compiled for AVX-512, AVX2 and the baseline (SSE2), and the processor's best is chosen at run
 // time (g++'s target_clones): wider vectors of the same IEEE operations, the same bits
 // (doc/design.md section 7.6).
 template <int Dim, typename Kernel, typename Models>
-SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t pairs, const PairTermsOwn i,
-                                   const Kernel& kernel, const ArtificialViscosity& av,
-                                   const Models& models, double nu) {
-  // (Restrict: the arrays do not overlap, which lets the compiler vectorise the loop.)
-  const double* __restrict const r2s = buffer.r2.data();
-  const double* __restrict const vDotXs = buffer.vDotX.data();
-  const double* __restrict const masses = buffer.mass.data();
-  const double* __restrict const densities = buffer.density.data();
-  const double* __restrict const pOverRho2s = buffer.pOverRho2.data();
-  const double* __restrict const soundSpeeds = buffer.soundSpeed.data();
-  const double* __restrict const fluids = buffer.fluid.data();
-  const double* __restrict const hydrostatics = buffer.hydrostatic.data();
-  double* __restrict const continuityTerm = buffer.continuity.data();
-  double* __restrict const muTerm = buffer.mu.data();
-  double* __restrict const pressureTerm = buffer.pressure.data();
-  double* __restrict const laminarTerm = buffer.laminar.data();
-  double* __restrict const diffusionTerm = buffer.diffusion.data();
-  double* __restrict const xsphTerm = buffer.xsph.data();
+SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
+                                   const PairTermsOwn i, const Kernel& kernel,
+                                   const ArtificialViscosity& av, const Models& models, double nu) {
+  using B = PairBuffer<Dim>;
+  constexpr std::size_t L = B::lanes;
   const double rhoI = i.density, pOverRho2I = i.pressureOverRho2, cI = i.soundSpeed;
-  const std::size_t vectors = PairBuffer<Dim>::padded(pairs);
+  const std::size_t blocks = B::blocks(entries);
+  for (std::size_t block = 0; block < blocks; ++block) {
+    // (Restrict: the fields do not overlap, which lets the compiler vectorise the loop.)
+    double* __restrict const p = buffer.values.data() + block * B::blockSize;
+    const double* __restrict const in = p;
+    double* __restrict const out = p;
 #pragma omp simd
-  for (std::size_t k = 0; k < vectors; ++k) {
-    const double r2 = r2s[k], vDotX = vDotXs[k], mj = masses[k];
-    const double r = std::sqrt(r2);
-    const double F = kernel.gradFactor(r);  // grad_i W_ij = x_ij F
-    continuityTerm[k] = pairTerms::continuity(mj, vDotX, F);
-    const double mu = av.mu(vDotX, r2);
-    muTerm[k] = std::abs(mu);
-    const double invRhoMean = pairTerms::inverseMeanDensity(rhoI, densities[k]);
-    const double momentum = pairTerms::momentum(models, pOverRho2I, pOverRho2s[k], cI,
-                                                soundSpeeds[k], av, vDotX, mu, invRhoMean);
-    pressureTerm[k] = pairTerms::pressureForce(mj, momentum, F);
-    [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
-    // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
-    if (models.viscosity == ViscosityModel::laminar)
-      laminarTerm[k] = pairTerms::laminar(mj, nu, invRhoMean, laplacian);
-    if (models.diffusion != DensityDiffusion::none) {
-      // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
-      // over fluid neighbours (dynamic boundary particles carry no meaningful density
-      // gradient); Fourtakas et al. take the hydrostatic difference out, so that water at
-      // rest is not diffused towards uniform density.
-      double difference = rhoI - densities[k];
-      if (models.diffusion == DensityDiffusion::fourtakas) difference -= hydrostatics[k];
-      diffusionTerm[k] = fluids[k] * (mj / densities[k]) * difference * laplacian;
+    for (std::size_t l = 0; l < L; ++l) {
+      // r^2 and v_ij . x_ij in the order of Eigen's squaredNorm() and dot() (the one-pass loop's).
+      double r2 = 0.0, vDotX = 0.0;
+      for (int a = 0; a < Dim; ++a) {
+        const double xa = in[(B::x + a) * L + l], va = in[(B::v + a) * L + l];
+        r2 = a == 0 ? xa * xa : r2 + xa * xa;
+        vDotX = a == 0 ? va * xa : vDotX + va * xa;
+      }
+      const double mj = in[B::mass * L + l], rhoJ = in[B::density * L + l];
+      const double r = std::sqrt(r2);
+      // The skin's entries (beyond the support) get terms of exactly 0: F and W are 0 there,
+      // mu is masked.
+      const bool inside = r2 < kernel.support2;
+      const double F = inside ? kernel.gradFactor(r) : 0.0;  // grad_i W_ij = x_ij F
+      out[B::continuity * L + l] = pairTerms::continuity(mj, vDotX, F);
+      const double mu = av.mu(vDotX, r2);
+      out[B::mu * L + l] = inside ? std::abs(mu) : 0.0;
+      const double invRhoMean = pairTerms::inverseMeanDensity(rhoI, rhoJ);
+      const double momentum =
+          pairTerms::momentum(models, pOverRho2I, in[B::pOverRho2 * L + l], cI,
+                              in[B::soundSpeed * L + l], av, vDotX, mu, invRhoMean);
+      // The vector terms' products here, so that stage 3 only adds.
+      const double pressure = pairTerms::pressureForce(mj, momentum, F);
+      for (int a = 0; a < Dim; ++a)
+        out[(B::pressure + a) * L + l] = pressure * in[(B::x + a) * L + l];
+      [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
+      // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
+      if (models.viscosity == ViscosityModel::laminar) {
+        const double laminar = pairTerms::laminar(mj, nu, invRhoMean, laplacian);
+        for (int a = 0; a < Dim; ++a)
+          out[(B::laminar + a) * L + l] = laminar * in[(B::v + a) * L + l];
+      }
+      if (models.diffusion != DensityDiffusion::none) {
+        // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
+        // over fluid neighbours (dynamic boundary particles carry no meaningful density
+        // gradient); Fourtakas et al. take the hydrostatic difference out, so that water at
+        // rest is not diffused towards uniform density.
+        double difference = rhoI - rhoJ;
+        if (models.diffusion == DensityDiffusion::fourtakas)
+          difference -= in[B::hydrostatic * L + l];
+        out[B::diffusion * L + l] = in[B::fluid * L + l] * (mj / rhoJ) * difference * laplacian;
+      }
+      if (models.xsph != XsphMode::off) {
+        const double W = inside ? kernel.W(r) : 0.0;
+        // Fluid-only: a weight of 0 or 1 for boundary neighbours, not a select around W.
+        const double xsph = models.xsph == XsphMode::all
+                                ? mj * invRhoMean * W
+                                : mj * invRhoMean * (in[B::fluid * L + l] * W);
+        for (int a = 0; a < Dim; ++a) out[(B::xsph + a) * L + l] = xsph * in[(B::v + a) * L + l];
+      }
     }
-    if (models.xsph == XsphMode::all) xsphTerm[k] = mj * invRhoMean * kernel.W(r);
-    // A weight of 0 or 1 for boundary neighbours, not a select around W.
-    if (models.xsph == XsphMode::fluid)
-      xsphTerm[k] = mj * invRhoMean * (fluids[k] * kernel.W(r));
   }
 }
 
@@ -192,92 +223,92 @@ void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Ki
 
 #pragma omp parallel
   {
-  PairBuffer<Dim> buffer;  // this thread's
+    PairBuffer<Dim> buffer;  // this thread's
 #pragma omp for schedule(dynamic, 256)
-  for (long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    const PairState<Dim>& pi = state[i];
-    double drho = 0.0, maxMu = 0.0;
+    for (long ii = 0; ii < n; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const PairState<Dim>& pi = state[i];
+      double drho = 0.0, maxMu = 0.0;
 
-    if (kind[i] != Kind::fluid) {
-      // Boundary particle: continuity only (its list holds fluid neighbours only).
-      for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
-        const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
-        const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
-        const double r2 = xij.squaredNorm();
-        const double F = kernel.gradFactor(std::sqrt(r2));  // 0 beyond the support
-        const double vDotX = (pi.velocity - pj.velocity).dot(xij);
-        drho += pairTerms::continuity(pj.mass, vDotX, F);
-        // Only pairs within the support limit the step (the list also holds the skin).
-        maxMu = std::max(maxMu, r2 < kernel.support2 ? std::abs(av.mu(vDotX, r2)) : 0.0);
+      if (kind[i] != Kind::fluid) {
+        // Boundary particle: continuity only (its list holds fluid neighbours only).
+        for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
+          const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
+          const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
+          const double r2 = xij.squaredNorm();
+          const double F = kernel.gradFactor(std::sqrt(r2));  // 0 beyond the support
+          const double vDotX = (pi.velocity - pj.velocity).dot(xij);
+          drho += pairTerms::continuity(pj.mass, vDotX, F);
+          // Only pairs within the support limit the step (the list also holds the skin).
+          maxMu = std::max(maxMu, r2 < kernel.support2 ? std::abs(av.mu(vDotX, r2)) : 0.0);
+        }
+        out.densityRate[i] = drho;
+        out.maxMu[i] = maxMu;
+        out.acceleration[i].setZero();
+        if (models.xsph != XsphMode::off) out.xsph[i].setZero();
+        continue;
       }
+
+      // Three stages, each the same arithmetic as one pass over the pairs would do, so the
+      // results are those of that pass to the bit (doc/design.md section 7.6):
+      // 1. gather: each list entry's pair values, a loop whose iterations do not depend on each
+      //    other (keeping only the pairs within the support made each store wait for the last
+      //    entry's distance);
+      // 2. the pair terms, a loop without branches, which the compiler vectorises (the kernel's
+      //    and the viscosity's selects become blends; the skin's entries, beyond the support,
+      //    get terms of exactly 0 instead of a test per entry, which in a disordered flow
+      //    mispredicts at random);
+      // 3. the sums, in list order (by neighbour id); a term of 0 leaves a sum's bits as they
+      //    were (x + 0 = x, and a sum that starts at +0 never becomes -0).
+      const std::uint32_t* const first = list.begin(i);
+      const std::size_t entries = static_cast<std::size_t>(list.end(i) - first);
+      buffer.reserve(entries);
+      using B = PairBuffer<Dim>;
+      constexpr std::size_t L = B::lanes;
+      for (std::size_t k = 0; k < entries; ++k) {
+        const std::uint32_t e = first[k];
+        const PairState<Dim>& pj = state[NeighbourList<Dim>::index(e)];
+        const Vec<Dim> xij = pi.position - (pj.position + list.shift(e));
+        const Vec<Dim> vij = pi.velocity - pj.velocity;
+        double* const p = buffer.pair(k);
+        for (int a = 0; a < Dim; ++a) {
+          p[(B::x + a) * L] = xij[a];
+          p[(B::v + a) * L] = vij[a];
+        }
+        p[B::mass * L] = pj.mass;
+        p[B::density * L] = pj.density;
+        p[B::pOverRho2 * L] = pj.pressureOverRho2;
+        p[B::soundSpeed * L] = pj.soundSpeed;
+        // A 0/1 weight from the list entry: fluid-only models skip boundary neighbours.
+        p[B::fluid * L] = NeighbourList<Dim>::isBoundary(e) ? 0.0 : 1.0;
+        if (models.diffusion == DensityDiffusion::fourtakas)
+          p[B::hydrostatic * L] = hydrostaticGradient.dot(xij);
+      }
+
+      pairTermsOf<Dim, Kernel, Models>(buffer, entries,
+                                       {pi.density, pi.pressureOverRho2, pi.soundSpeed}, kernel, av,
+                                       models, coeff.nu);
+
+      Vec<Dim> acc = Vec<Dim>::Zero();
+      Vec<Dim> xs = Vec<Dim>::Zero();
+      double diffusion = 0.0;
+      for (std::size_t k = 0; k < entries; ++k) {
+        const double* const p = buffer.pair(k);
+        drho += p[B::continuity * L];
+        maxMu = std::max(maxMu, p[B::mu * L]);
+        for (int a = 0; a < Dim; ++a) {
+          acc[a] -= p[(B::pressure + a) * L];
+          if (models.viscosity == ViscosityModel::laminar) acc[a] += p[(B::laminar + a) * L];
+          if (models.xsph != XsphMode::off) xs[a] -= p[(B::xsph + a) * L];
+        }
+        if (models.diffusion != DensityDiffusion::none) diffusion += p[B::diffusion * L];
+      }
+      if (models.diffusion != DensityDiffusion::none) drho += 2.0 * coeff.diffusion * diffusion;
       out.densityRate[i] = drho;
       out.maxMu[i] = maxMu;
-      out.acceleration[i].setZero();
-      if (models.xsph != XsphMode::off) out.xsph[i].setZero();
-      continue;
+      out.acceleration[i] = acc + gravity;
+      if (models.xsph != XsphMode::off) out.xsph[i] = coeff.xsphEpsilon * xs;
     }
-
-    // Three stages, each the same arithmetic as one pass over the pairs would do, so the
-    // results are those of that pass to the bit (doc/design.md section 7.6):
-    // 1. gather: each entry's pair values, the neighbours within the support kept without a
-    //    branch (in a disordered flow a test per entry mispredicts at random; on the lattice
-    //    of water at rest, as at a benchmark's start, it predicts perfectly);
-    // 2. the pair terms over contiguous arrays: a loop without branches, which the compiler
-    //    vectorises (the kernel's and the viscosity's selects become blends);
-    // 3. the sums, in list order (by neighbour id).
-    const std::uint32_t* const first = list.begin(i);
-    const std::size_t entries = static_cast<std::size_t>(list.end(i) - first);
-    buffer.reserve(entries);
-    std::size_t pairs = 0;
-    for (std::size_t k = 0; k < entries; ++k) {
-      const std::uint32_t e = first[k];
-      const PairState<Dim>& pj = state[NeighbourList<Dim>::index(e)];
-      const Vec<Dim> xij = pi.position - (pj.position + list.shift(e));
-      const Vec<Dim> vij = pi.velocity - pj.velocity;
-      const double r2 = xij.squaredNorm();
-      for (int a = 0; a < Dim; ++a) {
-        buffer.x[a][pairs] = xij[a];
-        buffer.v[a][pairs] = vij[a];
-      }
-      buffer.r2[pairs] = r2;
-      buffer.vDotX[pairs] = vij.dot(xij);
-      buffer.mass[pairs] = pj.mass;
-      buffer.density[pairs] = pj.density;
-      buffer.pOverRho2[pairs] = pj.pressureOverRho2;
-      buffer.soundSpeed[pairs] = pj.soundSpeed;
-      // A 0/1 weight from the list entry: fluid-only models skip boundary neighbours.
-      buffer.fluid[pairs] = NeighbourList<Dim>::isBoundary(e) ? 0.0 : 1.0;
-      if (models.diffusion == DensityDiffusion::fourtakas)
-        buffer.hydrostatic[pairs] = hydrostaticGradient.dot(xij);
-      pairs += r2 < kernel.support2;
-    }
-
-    pairTermsOf<Dim, Kernel, Models>(buffer, pairs, {pi.density, pi.pressureOverRho2, pi.soundSpeed},
-                                     kernel, av, models, coeff.nu);
-
-    Vec<Dim> acc = Vec<Dim>::Zero();
-    Vec<Dim> xs = Vec<Dim>::Zero();
-    double diffusion = 0.0;
-    for (std::size_t k = 0; k < pairs; ++k) {
-      Vec<Dim> xij, vij;
-      for (int a = 0; a < Dim; ++a) {
-        xij[a] = buffer.x[a][k];
-        vij[a] = buffer.v[a][k];
-      }
-      drho += buffer.continuity[k];
-      maxMu = std::max(maxMu, buffer.mu[k]);
-      acc -= buffer.pressure[k] * xij;
-      if (models.viscosity == ViscosityModel::laminar) acc += buffer.laminar[k] * vij;
-      if (models.diffusion != DensityDiffusion::none) diffusion += buffer.diffusion[k];
-      if (models.xsph != XsphMode::off) xs -= buffer.xsph[k] * vij;
-    }
-    if (models.diffusion != DensityDiffusion::none) drho += 2.0 * coeff.diffusion * diffusion;
-    out.densityRate[i] = drho;
-    out.maxMu[i] = maxMu;
-    out.acceleration[i] = acc + gravity;
-    if (models.xsph != XsphMode::off) out.xsph[i] = coeff.xsphEpsilon * xs;
-  }
   }
 }
 

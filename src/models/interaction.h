@@ -144,6 +144,9 @@ SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
   using B = PairBuffer<Dim>;
   constexpr std::size_t L = B::lanes;
   const double rhoI = i.density, pOverRho2I = i.pressureOverRho2, cI = i.soundSpeed;
+  // The generic loop computes every term, the inactive ones never summed: a test of a run-time
+  // setting around a term left it scalar.
+  constexpr bool generic = std::is_same_v<Models, compiled::RuntimeModels>;
   const std::size_t blocks = B::blocks(entries);
   for (std::size_t block = 0; block < blocks; ++block) {
     // (Restrict: the fields do not overlap, which lets the compiler vectorise the loop.)
@@ -161,13 +164,14 @@ SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
       }
       const double mj = in[B::mass * L + l], rhoJ = in[B::density * L + l];
       const double r = std::sqrt(r2);
-      // The skin's entries (beyond the support) get terms of exactly 0: F and W are 0 there,
-      // mu is masked.
-      const bool inside = r2 < kernel.support2;
-      const double F = inside ? kernel.gradFactor(r) : 0.0;  // grad_i W_ij = x_ij F
+      // The skin's entries (beyond the support) get terms of exactly 0: a weight of 0 or 1, not
+      // a select around a value (g++ then moved the division into a branch and left the loop
+      // scalar where nothing else needed mu).
+      const double inside = r2 < kernel.support2 ? 1.0 : 0.0;
+      const double F = kernel.gradFactor(r) * inside;  // grad_i W_ij = x_ij F
       out[B::continuity * L + l] = pairTerms::continuity(mj, vDotX, F);
       const double mu = av.mu(vDotX, r2);
-      out[B::mu * L + l] = inside ? std::abs(mu) : 0.0;
+      out[B::mu * L + l] = std::abs(mu) * inside;
       const double invRhoMean = pairTerms::inverseMeanDensity(rhoI, rhoJ);
       const double momentum =
           pairTerms::momentum(models, pOverRho2I, in[B::pOverRho2 * L + l], cI,
@@ -178,23 +182,23 @@ SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
         out[(B::pressure + a) * L + l] = pressure * in[(B::x + a) * L + l];
       [[maybe_unused]] const double laplacian = pairTerms::laplacian(r2, F, av.eta2);
       // With boundary neighbours too: no slip on walls moving with their prescribed velocity.
-      if (models.viscosity == ViscosityModel::laminar) {
+      if (generic || models.viscosity == ViscosityModel::laminar) {
         const double laminar = pairTerms::laminar(mj, nu, invRhoMean, laplacian);
         for (int a = 0; a < Dim; ++a)
           out[(B::laminar + a) * L + l] = laminar * in[(B::v + a) * L + l];
       }
-      if (models.diffusion != DensityDiffusion::none) {
+      if (generic || models.diffusion != DensityDiffusion::none) {
         // Molteni & Colagrossi (2009): 2 (rho_i - rho_j) weighted by V_j r^2 F / (r^2 + eta^2),
         // over fluid neighbours (dynamic boundary particles carry no meaningful density
         // gradient); Fourtakas et al. take the hydrostatic difference out, so that water at
         // rest is not diffused towards uniform density.
-        double difference = rhoI - rhoJ;
-        if (models.diffusion == DensityDiffusion::fourtakas)
-          difference -= in[B::hydrostatic * L + l];
+        const double difference =
+            rhoI - rhoJ -
+            (models.diffusion == DensityDiffusion::fourtakas ? in[B::hydrostatic * L + l] : 0.0);
         out[B::diffusion * L + l] = in[B::fluid * L + l] * (mj / rhoJ) * difference * laplacian;
       }
-      if (models.xsph != XsphMode::off) {
-        const double W = inside ? kernel.W(r) : 0.0;
+      if (generic || models.xsph != XsphMode::off) {
+        const double W = kernel.W(r) * inside;
         // Fluid-only: a weight of 0 or 1 for boundary neighbours, not a select around W.
         const double xsph = models.xsph == XsphMode::all
                                 ? mj * invRhoMean * W

@@ -27,7 +27,8 @@ after a figure, that figure; in a table's header row, every number of the table'
 digit (a * in PATH: one of the matching files' numbers), after the tag's optional "scale=X" (kPa of a file in Pa: scale=1e-3; "scale=1,1e-3" for a
 table of seconds and kPa); a trailing % may also be read as a fraction, and "M" after a number
 means millions (2.49 M particle-steps/s). A table's tag may name the columns it covers
-("columns=2,3,5", counted from 1), leaving the others (names, settings) unchecked. A block of text (a paragraph, or a table row) that says "tested", "asserted" or
+("columns=2,3,5", counted from 1, after any scale), leaving the others (names, settings)
+unchecked; a header may carry several tags, each naming its columns. A block of text (a paragraph, or a table row) that says "tested", "asserted" or
 that the tests check something, and every row of a table with a column named "bound", must
 carry at least one such comment. Any miss is one line and
 the exit code is 1. Run after the labels whose records it reads (CI: .ci/run).
@@ -178,14 +179,20 @@ def main():
     problems, figures = [], 0
     for doc in documents(source):
         name = doc.relative_to(source)
+        # A "from" tag that does not parse (options out of order, a typo) would check nothing.
+        for tag in re.finditer(r"<!--\s*from\s.*?-->", doc.read_text(), re.S):
+            if not re.fullmatch(FROM, tag.group(0)):
+                problems.append(f"{name}: unreadable tag {tag.group(0)!r} (expected <!-- from "
+                                "PATH [scale=X] [columns=N,...] -->)")
         for line, block, bounds_row, header in blocks(doc.read_text()):
             where = f"{name}:{line}"
             for m in FIGURE_FROM.finditer(block):
                 figures += 1
                 check_from(source, where, m.group("number"), m.group("percent"),
                            m.group("millions"), m.group("path"), m.group("scale"), problems)
-            table = TABLE_FROM.search(header) if header else None
-            if table:
+            # A header may carry several tags, each for its own columns (before and after).
+            tables = list(TABLE_FROM.finditer(header)) if header else []
+            for table in tables:
                 for m in table_figures(block, table.group("columns")):
                     figures += 1
                     number = (m.group("sign") or "") + m.group("number") + (
@@ -219,7 +226,7 @@ def main():
             if claim and not MARKER.search(block):
                 problems.append(f"{where}: says '{claim.group(0)}' without naming its test "
                                 f"(<!-- bound|measured|test ... -->)")
-            elif bounds_row and not MARKER.search(block) and not table:
+            elif bounds_row and not MARKER.search(block) and not tables:
                 problems.append(f"{where}: a row of a table of bounds names no test "
                                 f"(<!-- bound|measured|test ... -->)")
     for p in problems:

@@ -2,8 +2,9 @@
 # checkEvidence.py can fail: on a crafted case tree and records it must pass the figures that
 # are the tests' and report, one line each, a bound that is not the asserted one, a measured
 # figure that is not the test's, a tag without a record, a test ctest does not know, a claim
-# of testing that names no test, a row of a table of bounds that names none, and a figure (or a
-# table's number) that is not one of the numbers of the result file it names.
+# of testing that names no test, a row of a table of bounds that names none, a figure (or a
+# table's number, under any of its header's tags) that is not one of the numbers of the result
+# file it names, and a tag that does not parse.
 #   checkEvidenceTest.sh SOURCE_DIR BINARY_DIR
 set -u
 source_dir=$1
@@ -33,9 +34,13 @@ The bore is 0.670 m <!-- from results/run.dat --> at 0.3 s, the peak 11.2 kPa <!
 | sensor (z in m) | t (s) <!-- from results/run.dat scale=1,1e-3 columns=2,3 --> | peak (kPa) |
 |---|---|---|
 | P1 (z = 0.021) | 0.3 | 11.24 |
+
+| t (s) <!-- from results/run.dat columns=1 --> | p (kPa) <!-- from results/run.dat scale=1e-3 columns=2 --> |
+|---|---|
+| 0.5 | 2491 |
 DOC
 out=$(check) || fail "figures that are the tests' were refused: $out"
-echo "$out" | grep -q "12 tagged figures and tests, 3 records, 0 problems" || fail "summary: $out"
+echo "$out" | grep -q "14 tagged figures and tests, 3 records, 0 problems" || fail "summary: $out"
 
 cat > "$work/case/doc/notes.md" <<'DOC'
 Energy within 0.2% <!-- bound energy -->, measured 0.3% <!-- measured energy -->.
@@ -53,6 +58,12 @@ The bore is 0.68 m <!-- from results/run.dat --> at 0.3 s <!-- from results/none
 | t (s) <!-- from results/run.dat --> | bore (m) |
 |---|---|
 | 0.5 | 0.935 |
+
+| t (s) <!-- from results/run.dat columns=1 --> | p (kPa) <!-- from results/run.dat scale=1e-3 columns=2 --> |
+|---|---|
+| 0.5 | 2490 |
+
+The peak <!-- from results/run.dat columns=2 scale=1e-3 -->.
 DOC
 out=$(check) && fail "a wrong document passed: $out"
 for expected in \
@@ -66,7 +77,9 @@ for expected in \
     "doc/notes.md:11: 0.68 is none of the numbers of 'results/run.dat'" \
     "doc/notes.md:11: 0.3 names 'results/none.dat', which the repository does not hold" \
     "doc/notes.md:15: 0.935 is none of the numbers of 'results/run.dat'" \
-    "10 problems"; do
+    "doc/notes.md:19: 2490 is none of the numbers of 'results/run.dat' (scale 1e-3)" \
+    "doc/notes.md: unreadable tag '<!-- from results/run.dat columns=2 scale=1e-3 -->'" \
+    "12 problems"; do
     echo "$out" | grep -qF "$expected" || fail "expected '$expected' in: $out"
 done
 echo "checkEvidence: 2 cases passed"

@@ -105,18 +105,23 @@ Vec<Dim> freeSlipVelocity(const Vec<Dim>& wall, const Vec<Dim>& water, const Vec
 }
 
 // boundary.noPenetration: a fluid particle found behind the wall's first layer of particles
-// (more than dx/2 behind the faces of its nearest boundary particle) is put back on the faces,
-// its velocity's part into the wall (relative to the wall's) removed: a kinematic wall, the
-// last line behind the pressure that mDBC gives the wall, for a thin fast jet whose ghost nodes
-// see too little water to push it back (doc/design.md section 4.5). Between the face and the
-// first layer the wall's own pressure acts on it still, and water pressed against a wall dips
-// there in an ordinary flow (on damBreak3D at dx = 0.04 m, putting such water back on the face
-// too moved it 20 times a step; from behind the first layer, 0.3 times). The faces are those the
+// (more than dx/2 behind the faces of its nearest boundary particle) is put back on a face, its
+// velocity's part into that face (relative to the wall's) removed: a kinematic wall, the last
+// line behind the pressure that mDBC gives the wall, for a thin fast jet whose ghost nodes see
+// too little water to push it back (doc/design.md section 4.5). Between the face and the first
+// layer the wall's own pressure acts on it still, and water pressed against a wall dips there in
+// an ordinary flow (on damBreak3D at dx = 0.04 m, putting such water back on the face too moved
+// it 20 times a step; from behind the first layer, 0.3 times). The faces are those the
 // particle's ghost node was mirrored in (as free slip mirrors the velocity: the axes of the
 // body's reference pose where the ghost offset is not zero, each face halfway to the ghost);
 // behind means behind every one of them, so that water beside a convex edge, behind one face's
-// plane but in front of the other, is not moved. Returns how many it put back. Between steps,
-// at the step's end; the lists valid for it (not stale).
+// plane but in front of the other, is not moved. Of an edge's faces it goes back on the one it
+// is least behind, the shortest way out, keeping its velocity along that face: put on the edge
+// itself with no velocity into either face, water running over an obstacle's top edge stopped
+// there and doubled damBreak3D's P3 and P4 peaks (design 4.5). Water deep in a concave corner,
+// behind both faces, is then still behind the other face, and the next step puts it back on
+// that one. Returns how many it put back. Between steps, at the step's end; the lists valid for
+// it (not stale).
 template <int Dim>
 long keepFluidInFrontOfWalls(ParticleSet<Dim>& p, const NeighbourList<Dim>& list,
                              const BodyPoses<Dim>& poses, double dx) {
@@ -145,17 +150,23 @@ long keepFluidInFrontOfWalls(ParticleSet<Dim>& p, const NeighbourList<Dim>& list
     const Mat<Dim>& rotation = poses.of(p.body[b]).rotation;
     const Vec<Dim>& offset = p.ghostOffset[b];
     Vec<Dim> x = rotation.transpose() * (p.position[i] - (p.position[b] + shift));
+    // How far behind each face; put back on the one it is least behind (none: not behind all).
+    int face = -1;
+    double leastDepth = std::numeric_limits<double>::infinity();
     bool behind = true;
-    for (int a = 0; a < Dim; ++a)
-      if (offset[a] != 0.0)
-        behind = behind && (0.5 * offset[a] - x[a]) * (offset[a] > 0.0 ? 1.0 : -1.0) > 0.5 * dx;
-    if (!behind) continue;
-    Vec<Dim> v = rotation.transpose() * (p.velocity[i] - p.velocity[b]);
     for (int a = 0; a < Dim; ++a) {
       if (offset[a] == 0.0) continue;
-      x[a] = 0.5 * offset[a];
-      if (v[a] * offset[a] < 0.0) v[a] = 0.0;  // into the wall
+      const double depth = (0.5 * offset[a] - x[a]) * (offset[a] > 0.0 ? 1.0 : -1.0);
+      behind = behind && depth > 0.5 * dx;
+      if (depth < leastDepth) {
+        leastDepth = depth;
+        face = a;
+      }
     }
+    if (!behind || face < 0) continue;
+    Vec<Dim> v = rotation.transpose() * (p.velocity[i] - p.velocity[b]);
+    x[face] = 0.5 * offset[face];
+    if (v[face] * offset[face] < 0.0) v[face] = 0.0;  // into the wall
     p.position[i] = p.position[b] + shift + rotation * x;
     p.velocity[i] = p.velocity[b] + rotation * v;
     ++putBack;

@@ -187,6 +187,28 @@ TEST(Mdbc, ParticlesDeeperThanASupportStayAtRestAtRho0) {
   EXPECT_EQ(state[1].velocity, Vec<2>::Zero());
 }
 
+// The 2D particles of a noPenetration test, all at rho0 on a lattice of dx = 0.01 m, and one
+// keepFluidInFrontOfWalls on them.
+struct NoPenetrationCase {
+  static constexpr double dx = 0.01;
+  ParticleSet<2> p;
+
+  std::size_t add(const Vec<2>& x, Kind kind, const Vec<2>& ghost, const Vec<2>& v) {
+    addParticle(p, x, kind, ghost, v, rho0, rho0 * dx * dx);
+    return p.size() - 1;
+  }
+
+  long keepFluidInFront() {
+    Domain<2> domain;
+    domain.min = Vec<2>(-0.2, -0.2);
+    domain.max = Vec<2>(0.2, 0.3);
+    const double h = 1.3 * dx;
+    NeighbourList<2> list{domain, 2.0 * h, 0.2 * 2.0 * h};
+    list.build(p.position, p.id, p.kind);
+    return keepFluidInFrontOfWalls(p, list, BodyPoses<2>{}, dx);
+  }
+};
+
 // A floor of three lattice layers (z = 0, -dx, -2dx; the face at z = dx/2) under four fluid
 // particles: one a spacing above the floor (in front of the face: left alone), one between the
 // face and the first layer (the wall's pressure acts on it: left alone), one that got 0.2 dx
@@ -194,29 +216,21 @@ TEST(Mdbc, ParticlesDeeperThanASupportStayAtRestAtRho0) {
 // removed, the along kept), one that got between the second and third layers rising (put
 // back, its velocity kept: it is leaving the wall).
 TEST(Mdbc, NoPenetrationPutsFluidBehindTheFaceBackOnIt) {
-  const double dx = 0.01, h = 1.3 * dx;
-  ParticleSet<2> p;
-  const auto add = [&](const Vec<2>& x, Kind kind, const Vec<2>& ghost, const Vec<2>& v) {
-    addParticle(p, x, kind, ghost, v, rho0, rho0 * dx * dx);
-  };
+  NoPenetrationCase c;
+  const double dx = c.dx;
   for (int i = -10; i <= 10; ++i)
     for (int layer = 0; layer < 3; ++layer)
-      add(Vec<2>(i * dx, -layer * dx), Kind::fixedBoundary, Vec<2>(0.0, (2 * layer + 1) * dx),
-          Vec<2>::Zero());
-  const std::size_t inFront = p.size();
-  add(Vec<2>(0.001, dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.5, -1.0));
-  const std::size_t inTheFace = p.size();
-  add(Vec<2>(-0.031, 0.2 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.5, -1.0));
-  const std::size_t through = p.size();
-  add(Vec<2>(0.031, -0.2 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.5, -1.0));
-  const std::size_t leaving = p.size();
-  add(Vec<2>(-0.052, -1.6 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.3, 2.0));
-  Domain<2> domain;
-  domain.min = Vec<2>(-0.2, -0.2);
-  domain.max = Vec<2>(0.2, 0.3);
-  NeighbourList<2> list{domain, 2.0 * h, 0.2 * 2.0 * h};
-  list.build(p.position, p.id, p.kind);
-  EXPECT_EQ(keepFluidInFrontOfWalls(p, list, BodyPoses<2>{}, dx), 2);
+      c.add(Vec<2>(i * dx, -layer * dx), Kind::fixedBoundary,
+            Vec<2>(0.0, (2 * layer + 1) * dx), Vec<2>::Zero());
+  const std::size_t inFront = c.add(Vec<2>(0.001, dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.5, -1.0));
+  const std::size_t inTheFace =
+      c.add(Vec<2>(-0.031, 0.2 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.5, -1.0));
+  const std::size_t through =
+      c.add(Vec<2>(0.031, -0.2 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.5, -1.0));
+  const std::size_t leaving =
+      c.add(Vec<2>(-0.052, -1.6 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(0.3, 2.0));
+  EXPECT_EQ(c.keepFluidInFront(), 2);
+  const ParticleSet<2>& p = c.p;
   EXPECT_EQ(p.position[inFront], Vec<2>(0.001, dx));
   EXPECT_EQ(p.velocity[inFront], Vec<2>(0.5, -1.0));
   EXPECT_EQ(p.position[inTheFace], Vec<2>(-0.031, 0.2 * dx));
@@ -228,31 +242,25 @@ TEST(Mdbc, NoPenetrationPutsFluidBehindTheFaceBackOnIt) {
 }
 
 // Beside a convex edge (a solid in x <= 0, z <= 0, its edge particle mirrored in both faces):
-// water behind the top face's first layer but in front of the side face is where it may be,
-// and water behind both first layers is put back on both faces.
+// water behind the top face's first layer but in front of the side face is where it may be;
+// water behind both first layers, less behind the top face (0.6 dx) than the side (0.7 dx), is
+// put back on the top face only, keeping its velocity along it (into the side face too).
 TEST(Mdbc, NoPenetrationLeavesWaterBesideAConvexEdge) {
-  const double dx = 0.01, h = 1.3 * dx;
-  ParticleSet<2> p;
-  const auto add = [&](const Vec<2>& x, Kind kind, const Vec<2>& ghost, const Vec<2>& v) {
-    addParticle(p, x, kind, ghost, v, rho0, rho0 * dx * dx);
-  };
-  add(Vec<2>(0.0, 0.0), Kind::fixedBoundary, Vec<2>(dx, dx), Vec<2>::Zero());
-  add(Vec<2>(0.0, -dx), Kind::fixedBoundary, Vec<2>(dx, 0.0), Vec<2>::Zero());
-  add(Vec<2>(-dx, 0.0), Kind::fixedBoundary, Vec<2>(0.0, dx), Vec<2>::Zero());
-  const std::size_t beside = p.size();
-  add(Vec<2>(0.8 * dx, -0.3 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(-1.0, -1.0));
-  const std::size_t inside = p.size();
-  add(Vec<2>(-0.2 * dx, -0.1 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(-1.0, 0.5));
-  Domain<2> domain;
-  domain.min = Vec<2>(-0.1, -0.1);
-  domain.max = Vec<2>(0.1, 0.1);
-  NeighbourList<2> list{domain, 2.0 * h, 0.2 * 2.0 * h};
-  list.build(p.position, p.id, p.kind);
-  EXPECT_EQ(keepFluidInFrontOfWalls(p, list, BodyPoses<2>{}, dx), 1);
+  NoPenetrationCase c;
+  const double dx = c.dx;
+  c.add(Vec<2>(0.0, 0.0), Kind::fixedBoundary, Vec<2>(dx, dx), Vec<2>::Zero());
+  c.add(Vec<2>(0.0, -dx), Kind::fixedBoundary, Vec<2>(dx, 0.0), Vec<2>::Zero());
+  c.add(Vec<2>(-dx, 0.0), Kind::fixedBoundary, Vec<2>(0.0, dx), Vec<2>::Zero());
+  const std::size_t beside =
+      c.add(Vec<2>(0.8 * dx, -0.3 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(-1.0, -1.0));
+  const std::size_t inside =
+      c.add(Vec<2>(-0.2 * dx, -0.1 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(-1.0, -0.5));
+  EXPECT_EQ(c.keepFluidInFront(), 1);
+  const ParticleSet<2>& p = c.p;
   EXPECT_EQ(p.position[beside], Vec<2>(0.8 * dx, -0.3 * dx));
   EXPECT_EQ(p.velocity[beside], Vec<2>(-1.0, -1.0));
-  EXPECT_NEAR((p.position[inside] - Vec<2>(0.5 * dx, 0.5 * dx)).norm(), 0.0, 1e-15);
-  EXPECT_EQ(p.velocity[inside], Vec<2>(0.0, 0.5));
+  EXPECT_NEAR((p.position[inside] - Vec<2>(-0.2 * dx, 0.5 * dx)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(p.velocity[inside], Vec<2>(-1.0, 0.0));
 }
 
 // The box tank of the lattice tests: 0.3 m x 0.2 m, water 0.1 m deep, at dx = 0.01 m.

@@ -2,7 +2,8 @@
 # command of README.md, bin/sphFoamInstall, builds only these: no tests, no fuzzing targets).
 set(SPHFOAM_APPLICATIONS preProcess solvers/sphFoam utilities/sphBench utilities/waveFront
   utilities/surfaceExtract utilities/probes utilities/hydrostaticError utilities/sphStudy
-  utilities/velocityProfile utilities/probeComparison)
+  utilities/velocityProfile utilities/probeComparison utilities/decomposePar
+  utilities/reconstructPar)
 add_custom_target(applications)
 foreach(app ${SPHFOAM_APPLICATIONS})
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)

@@ -42,6 +42,7 @@ sph_unit_test(runTimeTest unit/runTimeTest.cpp LIBS sphSolver)
 sph_unit_test(threadGovernorTest unit/threadGovernorTest.cpp LIBS sphSolver)
 sph_unit_test(phaseClockTest unit/phaseClockTest.cpp LIBS sphSolver)
 sph_unit_test(periodicPostProcessTest unit/periodicPostProcessTest.cpp LIBS sphPostProcess)
+sph_unit_test(subdomainBoxesTest unit/subdomainBoxesTest.cpp LIBS sphParallel)
 sph_unit_test(mdbcTest unit/mdbcTest.cpp LIBS sphGeometry sphModels sphNeighbours sphParticles)
 sph_unit_test(shapesTest unit/shapesTest.cpp
   LIBS sphGeometry VTK::IOGeometry VTK::FiltersSources VTK::FiltersCore)
@@ -102,11 +103,15 @@ sph_case_test(poiseuille2DValidationTest poiseuille2DValidationTest.cpp VALIDATI
 sph_case_test(damBreak3DTest damBreak3DTest.cpp)
 sph_case_test(spillway2DTest spillway2DTest.cpp)
 sph_case_test(meshBodyTest meshBodyTest.cpp)
+# decomposePar and reconstructPar: round trips byte for byte, bad input (doc/parallel.md).
+sph_case_test(decomposeTest decomposeTest.cpp)
+target_link_libraries(decomposeTest PRIVATE sphParallel)
+add_dependencies(decomposeTest decomposePar reconstructPar)
 # The run controls of system/controlDict (stopAt, startFrom, runTimeModifiable, signals,
 # maxDeltaT, writeFormat, writeCompression), -case of every application, the -time selections of
 # the post-processing utilities and post-processing of a periodic case.
 sph_case_test(runControlTest runControlTest.cpp)
-add_dependencies(runControlTest sphBench)  # its -case is refused
+add_dependencies(runControlTest sphBench decomposePar reconstructPar)  # sphBench refuses -case
 sph_case_test(spillway2DValidationTest spillway2DValidationTest.cpp VALIDATION spillway2D LABEL validation)
 # The 3D tutorial run on to 1.5 s: about an hour on 2 quiet cores (validation/damBreak3D).
 sph_case_test(damBreak3DValidationTest damBreak3DValidationTest.cpp VALIDATION damBreak3D LABEL validation TIMEOUT 14400)

@@ -11,6 +11,10 @@
 
 #include "io/vtkMessages.h"  // captureVtkErrors(), for the readers of other VTK files
 
+namespace sph {
+class Dictionary;
+}
+
 namespace sph::io {
 
 using Vec3 = std::array<double, 3>;
@@ -47,6 +51,13 @@ struct ParticleFileData {
   // mDBC boundary model reads the water there (doc/design.md section 4.5).
   std::vector<Vec3> ghostOffset;
 
+  // --- optional field data of a decomposed case (doc/parallel.md) ---
+  // Written by decomposePar in processor<N>/<time>/: the subdomain this file holds (-1: not
+  // decomposed) and the boxes of all of them ({min x, y, z, max x, y, z} each, tiling the domain;
+  // see parallel/subdomainBoxes.h for who owns a point).
+  int subdomain = -1;
+  std::vector<std::array<double, 6>> subdomainBoxes;
+
   std::size_t size() const { return position.size(); }
 };
 
@@ -54,6 +65,9 @@ struct WriteOptions {
   bool binary = true;       // appended raw binary (float64 state); false: ascii
   bool compressed = false;  // zlib compression of the appended data
 };
+
+// The file format of system/controlDict: writeFormat (binary | ascii) and writeCompression.
+WriteOptions readWriteOptions(const Dictionary& controlDict);
 
 // Writes the particles to file (replacing it, through a temporary file and a rename:
 // polyDataWriter.h). Particles are written in the order given; callers pass them in id order.

@@ -283,6 +283,37 @@ class ParticleFileReader {
       for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
         data.bodyNames.emplace_back(names->GetValue(i));
     }
+    readSubdomain(data);
+  }
+
+  // Optional: the subdomain of a processor<N> file and the boxes of all (both or neither).
+  void readSubdomain(ParticleFileData& data) const {
+    vtkFieldData* fieldData = polyData_->GetFieldData();
+    vtkDataArray* index = fieldArray("subdomain", 1, false);
+    auto* boxes = fieldData ? vtkDataArray::SafeDownCast(fieldData->GetAbstractArray("subdomainBoxes"))
+                            : nullptr;
+    if (index == nullptr && boxes == nullptr) return;
+    if (index == nullptr || boxes == nullptr || boxes->GetNumberOfComponents() != 6)
+      throw InputError(readError(file_, "field data 'subdomain' and 'subdomainBoxes' (6 "
+                                        "components a box) must come together"));
+    const vtkIdType count = boxes->GetNumberOfTuples();
+    const double subdomain = index->GetComponent(0, 0);
+    if (!(subdomain >= 0 && subdomain < static_cast<double>(count)) ||
+        subdomain != std::floor(subdomain))
+      throw InputError(readError(
+          file_, fmt::format("field data 'subdomain' is {}, expected 0 to {} (one of its "
+                             "'subdomainBoxes')", subdomain, count - 1)));
+    data.subdomain = static_cast<int>(subdomain);
+    data.subdomainBoxes.resize(static_cast<std::size_t>(count));
+    for (vtkIdType b = 0; b < count; ++b) {
+      auto& box = data.subdomainBoxes[static_cast<std::size_t>(b)];
+      for (int c = 0; c < 6; ++c) box[c] = boxes->GetComponent(b, c);
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(box[c]) || !std::isfinite(box[c + 3]) || box[c] > box[c + 3])
+          throw InputError(readError(
+              file_, fmt::format("field data 'subdomainBoxes' box {} is not a box (min {} max {} "
+                                 "along {})", b, box[c], box[c + 3], "xyz"[c])));
+    }
   }
 
   const std::filesystem::path& file_;

@@ -17,6 +17,7 @@
 
 #include <cstring>
 
+#include "core/dictionary.h"
 #include "core/errors.h"
 #include "io/particleFile.h"
 #include "io/polyDataWriter.h"
@@ -149,11 +150,29 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
   for (std::size_t i = 0; i < data.bodyNames.size(); ++i)
     bodyNames->SetValue(static_cast<vtkIdType>(i), data.bodyNames[i]);
   fieldData->AddArray(bodyNames);
+  if (data.subdomain >= 0) {
+    auto subdomain = namedArray<vtkIntArray>("subdomain", 1, 1);
+    subdomain->SetValue(0, data.subdomain);
+    fieldData->AddArray(subdomain);
+    auto boxes = namedArray<vtkDoubleArray>("subdomainBoxes", 6,
+                                            static_cast<vtkIdType>(data.subdomainBoxes.size()));
+    for (std::size_t b = 0; b < data.subdomainBoxes.size(); ++b)
+      for (int c = 0; c < 6; ++c)
+        boxes->SetComponent(static_cast<vtkIdType>(b), c, data.subdomainBoxes[b][c]);
+    fieldData->AddArray(boxes);
+  }
 
   PolyDataFormat format;
   format.encoding = options.binary ? PolyDataEncoding::appended : PolyDataEncoding::ascii;
   format.compressed = options.compressed;
   writePolyData(file, polyData, format);
+}
+
+WriteOptions readWriteOptions(const Dictionary& controlDict) {
+  WriteOptions options;
+  options.binary = controlDict.word("writeFormat", "binary", {"binary", "ascii"}) == "binary";
+  options.compressed = controlDict.boolean("writeCompression", false);
+  return options;
 }
 
 }  // namespace sph::io

@@ -67,9 +67,14 @@ std::vector<io::TimeDirectory> selectTimes(const fs::path& caseDir, const std::o
   for (const auto& t : io::listTimeDirectories(caseDir)) {
     if (fs::exists(caseDir / t.name / "particles.vtp")) all.push_back(t);
   }
+  return selectTimes(std::move(all), caseDir.string(), range, latestTime);
+}
+
+std::vector<io::TimeDirectory> selectTimes(std::vector<io::TimeDirectory> all, const std::string& where,
+                                           const std::optional<std::string>& range, bool latestTime) {
   if (all.empty()) {
-    throw InputError(fmt::format("{}: no time directories with particles.vtp (run preProcess and sphFoam first)",
-                                 caseDir.string()));
+    throw InputError(
+        fmt::format("{}: no time directories with particles.vtp (run preProcess and sphFoam first)", where));
   }
   std::vector<io::TimeDirectory> selected = all;
   if (range) {
@@ -85,7 +90,7 @@ std::vector<io::TimeDirectory> selectTimes(const fs::path& caseDir, const std::o
     }
     if (selected.empty()) {
       throw InputError(fmt::format("-time '{}': no time directory of {} in that range (times {} to {})", *range,
-                                   caseDir.string(), all.front().name, all.back().name));
+                                   where, all.front().name, all.back().name));
     }
   }
   if (latestTime) selected = {selected.back()};

@@ -17,4 +17,10 @@ std::vector<io::TimeDirectory> selectTimes(const std::filesystem::path& caseDir,
                                            const std::optional<std::string>& range,
                                            bool latestTime);
 
+// The same choice among the given times (in time order) of `where` (named in the errors).
+std::vector<io::TimeDirectory> selectTimes(std::vector<io::TimeDirectory> all,
+                                           const std::string& where,
+                                           const std::optional<std::string>& range,
+                                           bool latestTime);
+
 }  // namespace sph::postProcess

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/selectionTable.h"
+#include "io/particleFile.h"
 
 namespace sph {
 
@@ -73,9 +74,10 @@ RunControl readRunControl(const Dictionary& dict) {
     c.writeInterval = dict.scalar("writeInterval", Bounds::positive());
   }
   c.purgeWrite = static_cast<int>(dict.integer("purgeWrite", 0, 0, 1000000));
-  c.binary = dict.word("writeFormat", "binary", {"binary", "ascii"}) == "binary";
+  const io::WriteOptions format = io::readWriteOptions(dict);
+  c.binary = format.binary;
+  c.compression = format.compressed;
   c.writePrecision = static_cast<int>(dict.integer("writePrecision", 17, 1, 17));
-  c.compression = dict.boolean("writeCompression", false);
   dict.word("timeFormat", "general", {"general"});
   c.timePrecision = static_cast<int>(dict.integer("timePrecision", 6, 1, 17));
   c.runTimeModifiable = dict.boolean("runTimeModifiable", true);

@@ -616,6 +616,8 @@ TEST(CaseOption, EveryApplicationWorksOnTheCaseItNames) {
             "edits:\n  system/controlDict: {endTime: 0.02, functions: {}}\n"
             "models:\n  seed: {}\n"
             "error:\n  file: postProcessing/energy/0/energy.dat\n  column: mass\n");
+  writeText(c.dir() / "system" / "decomposeParDict",
+            "numberOfSubdomains: 2\nmethod: simple\nsimpleCoeffs:\n  n: [2, 1, 1]\n");
   const fs::path cwd = c.dir().parent_path() / "runControl_caseOption_cwd";
   const fs::path logs = c.dir().parent_path() / "runControl_caseOption_logs";
   for (const fs::path& d : {cwd, logs}) {
@@ -633,7 +635,9 @@ TEST(CaseOption, EveryApplicationWorksOnTheCaseItNames) {
       {"hydrostaticError", pp / "hydrostaticError" / "0" / "hydrostaticError.dat"},
       {"velocityProfile", pp / "velocityProfile" / "0" / "velocityProfile.dat"},
       {"probeComparison", pp / "probeComparison" / "0" / "probeComparison.dat"},
-      {"sphStudy", pp / "sphStudy" / "study.dat"}};
+      {"sphStudy", pp / "sphStudy" / "study.dat"},
+      {"decomposePar", c.dir() / "processor1" / "0.04" / "particles.vtp"},
+      {"reconstructPar", c.dir() / "0.04" / "particles.vtp"}};
   for (const auto& [app, output] : applications) {
     if (app == "probes") fs::remove_all(pp / "probes");  // sphFoam's function object wrote it
     const RunResult r = runIn(cwd, logs, app, relative);

@@ -553,6 +553,36 @@ TEST_F(ParticleFileTest, BadFieldDataIsRefused) {
   EXPECT_INPUT_ERROR(readParticles(dir_ / "p.vtp"), "'bedLevel' is not finite");
 }
 
+// The subdomain of a processor<N> file (decomposePar) and the boxes of all: absent in a whole
+// case's file, kept exactly, checked when read.
+TEST_F(ParticleFileTest, SubdomainOfADecomposedCaseRoundTripsAndIsChecked) {
+  ParticleFileData data = sampleParticles(10);
+  writeParticles(dir_ / "whole.vtp", data);
+  EXPECT_EQ(readParticles(dir_ / "whole.vtp").subdomain, -1);
+  EXPECT_TRUE(readParticles(dir_ / "whole.vtp").subdomainBoxes.empty());
+  data.subdomain = 1;
+  data.subdomainBoxes = {{-1.0, 0.0, -1.0, 0.1 + 0.2, 0.0, 2.0}, {0.1 + 0.2, 0.0, -1.0, 4.0, 0.0, 2.0}};
+  for (const WriteOptions options : {WriteOptions{}, WriteOptions{.binary = false}}) {
+    writeParticles(dir_ / "part.vtp", data, options);
+    const ParticleFileData read = readParticles(dir_ / "part.vtp");
+    EXPECT_EQ(read.subdomain, 1);
+    EXPECT_EQ(read.subdomainBoxes, data.subdomainBoxes);
+    expectSameBits(data, read);
+  }
+
+  data.subdomain = 2;
+  writeParticles(dir_ / "p.vtp", data);
+  EXPECT_INPUT_ERROR(readParticles(dir_ / "p.vtp"), "'subdomain' is 2, expected 0 to 1");
+  data.subdomain = 0;
+  data.subdomainBoxes[1][2] = 3.0;
+  writeParticles(dir_ / "p.vtp", data);
+  EXPECT_INPUT_ERROR(readParticles(dir_ / "p.vtp"), "'subdomainBoxes' box 1 is not a box", "along z");
+  data.subdomainBoxes[1][2] = -1.0;
+  writeParticles(dir_ / "p.vtp", data, {.binary = false});
+  const std::string bytes = replaceOnce(readBytes(dir_ / "p.vtp"), "Name=\"subdomain\"", "Name=\"other\"");
+  EXPECT_INPUT_ERROR(readAsFile(bytes), "'subdomain' and 'subdomainBoxes'", "must come together");
+}
+
 TEST_F(ParticleFileTest, VtkErrorsDoNotReachStderr) {
   // A value VTK's ascii reader cannot parse (the structure check only counts the values).
   const std::string ascii = written(sampleParticles(20), {.binary = false});

@@ -1,0 +1,2 @@
+add_executable(decomposePar decomposePar.cpp)
+target_link_libraries(decomposePar PRIVATE sphParallel)

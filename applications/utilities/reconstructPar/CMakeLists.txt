@@ -1,0 +1,2 @@
+add_executable(reconstructPar reconstructPar.cpp)
+target_link_libraries(reconstructPar PRIVATE sphParallel)

@@ -115,13 +115,15 @@ Vec<Dim> freeSlipVelocity(const Vec<Dim>& wall, const Vec<Dim>& water, const Vec
 // particle's ghost node was mirrored in (as free slip mirrors the velocity: the axes of the
 // body's reference pose where the ghost offset is not zero, each face halfway to the ghost);
 // behind means behind every one of them, so that water beside a convex edge, behind one face's
-// plane but in front of the other, is not moved. Of an edge's faces it goes back on the one it
-// is least behind, the shortest way out, keeping its velocity along that face: put on the edge
-// itself with no velocity into either face, water running over an obstacle's top edge stopped
-// there and doubled damBreak3D's P3 and P4 peaks (design 4.5). Water deep in a concave corner,
-// behind both faces, is then still behind the other face, and the next step puts it back on
-// that one. Returns how many it put back. Between steps, at the step's end; the lists valid for
-// it (not stale).
+// plane but in front of the other, is not moved. Behind a convex edge (an obstacle's: no wall
+// particle in front of either face) it goes back on the face it is least behind,
+// the shortest way out, keeping its velocity along that face: put on the edge itself with no
+// velocity into either face, water running over an obstacle's top edge stopped there and
+// doubled damBreak3D's P3 and P4 peaks (design 4.5). In a concave corner (a tank's: the walls
+// go on in front of the faces) it goes back on every face, as one face would leave it inside
+// the other wall, where the corner particle, still the nearest, no longer counts it behind (on
+// damBreak3D water went through the end wall under the roof so). Returns how many it put back.
+// Between steps, at the step's end; the lists valid for it (not stale).
 template <int Dim>
 long keepFluidInFrontOfWalls(ParticleSet<Dim>& p, const NeighbourList<Dim>& list,
                              const BodyPoses<Dim>& poses, double dx) {
@@ -150,7 +152,7 @@ long keepFluidInFrontOfWalls(ParticleSet<Dim>& p, const NeighbourList<Dim>& list
     const Mat<Dim>& rotation = poses.of(p.body[b]).rotation;
     const Vec<Dim>& offset = p.ghostOffset[b];
     Vec<Dim> x = rotation.transpose() * (p.position[i] - (p.position[b] + shift));
-    // How far behind each face; put back on the one it is least behind (none: not behind all).
+    // How far behind each face, and the face it is least behind.
     int face = -1;
     double leastDepth = std::numeric_limits<double>::infinity();
     bool behind = true;
@@ -164,9 +166,23 @@ long keepFluidInFrontOfWalls(ParticleSet<Dim>& p, const NeighbourList<Dim>& list
       }
     }
     if (!behind || face < 0) continue;
+    // A concave corner: a wall particle (of any body: an obstacle on a floor makes one too) in
+    // front of one of b's faces.
+    bool concave = false;
+    for (const std::uint32_t* e = list.begin(i); e != list.end(i) && !concave; ++e) {
+      const std::uint32_t j = NeighbourList<Dim>::index(*e);
+      if (!NeighbourList<Dim>::isBoundary(*e)) continue;
+      const Vec<Dim> y =
+          rotation.transpose() * (p.position[j] + list.shift(*e) - (p.position[b] + shift));
+      for (int a = 0; a < Dim; ++a)
+        if (offset[a] != 0.0 && y[a] * (offset[a] > 0.0 ? 1.0 : -1.0) > 0.5 * dx) concave = true;
+    }
     Vec<Dim> v = rotation.transpose() * (p.velocity[i] - p.velocity[b]);
-    x[face] = 0.5 * offset[face];
-    if (v[face] * offset[face] < 0.0) v[face] = 0.0;  // into the wall
+    for (int a = 0; a < Dim; ++a) {
+      if (offset[a] == 0.0 || (!concave && a != face)) continue;
+      x[a] = 0.5 * offset[a];
+      if (v[a] * offset[a] < 0.0) v[a] = 0.0;  // into the wall
+    }
     p.position[i] = p.position[b] + shift + rotation * x;
     p.velocity[i] = p.velocity[b] + rotation * v;
     ++putBack;

@@ -263,6 +263,30 @@ TEST(Mdbc, NoPenetrationLeavesWaterBesideAConvexEdge) {
   EXPECT_EQ(p.velocity[inside], Vec<2>(-1.0, 0.0));
 }
 
+// In a tank's concave corner (floor z <= 0 and wall x <= 0, three layers each; the corner
+// particles mirrored in both faces): water that got behind both first layers goes back on both
+// faces, into the tank, its velocity into either wall removed; one face would leave it inside
+// the other wall.
+TEST(Mdbc, NoPenetrationPutsWaterInAConcaveCornerBackOnBothFaces) {
+  NoPenetrationCase c;
+  const double dx = c.dx;
+  for (int i = -2; i <= 8; ++i)
+    for (int k = -2; k <= 8; ++k) {
+      if (i > 0 && k > 0) continue;  // the tank's inside
+      const Vec<2> ghost((i <= 0 ? 1 - 2 * i : 0) * dx, (k <= 0 ? 1 - 2 * k : 0) * dx);
+      c.add(Vec<2>(i * dx, k * dx), Kind::fixedBoundary, ghost, Vec<2>::Zero());
+    }
+  const std::size_t inside =
+      c.add(Vec<2>(-0.15 * dx, -0.1 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(-1.0, -0.5));
+  const std::size_t inTheTank =
+      c.add(Vec<2>(2.0 * dx, 2.0 * dx), Kind::fluid, Vec<2>::Zero(), Vec<2>(-1.0, -0.5));
+  EXPECT_EQ(c.keepFluidInFront(), 1);
+  const ParticleSet<2>& p = c.p;
+  EXPECT_NEAR((p.position[inside] - Vec<2>(0.5 * dx, 0.5 * dx)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(p.velocity[inside], Vec<2>(0.0, 0.0));
+  EXPECT_EQ(p.position[inTheTank], Vec<2>(2.0 * dx, 2.0 * dx));
+}
+
 // The box tank of the lattice tests: 0.3 m x 0.2 m, water 0.1 m deep, at dx = 0.01 m.
 const std::string boxCase =
     "dimension: 2\ndx: 0.01\ndomain: {min: [-0.1, 0, -0.1], max: [0.4, 0, 0.3]}\n"

@@ -26,6 +26,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
+# MPI (OpenMPI) for runs over several processes (doc/parallel.md); without it (-DSPHFOAM_MPI=OFF,
+# or none found) the build is the serial one and passes every other test.
+option(SPHFOAM_MPI "Build the MPI parts (doc/parallel.md)" ON)
+if(SPHFOAM_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "MPI not found: building without it (serial only)")
+    set(SPHFOAM_MPI OFF)
+  endif()
+endif()
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms IOCore IOXML
   IOGeometry IOImage ImagingCore FiltersCore FiltersGeneral FiltersModeling FiltersSources)
 

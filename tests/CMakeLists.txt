@@ -43,6 +43,19 @@ sph_unit_test(threadGovernorTest unit/threadGovernorTest.cpp LIBS sphSolver)
 sph_unit_test(phaseClockTest unit/phaseClockTest.cpp LIBS sphSolver)
 sph_unit_test(periodicPostProcessTest unit/periodicPostProcessTest.cpp LIBS sphPostProcess)
 sph_unit_test(subdomainBoxesTest unit/subdomainBoxesTest.cpp LIBS sphParallel)
+# The ranks' communicator, halo and migration under mpirun on 1 to 4 ranks (more ranks than
+# cores: --oversubscribe; tests and CI run as root, which OpenMPI refuses unless told).
+if(SPHFOAM_MPI)
+  add_executable(communicatorTest parallel/communicatorTest.cpp)
+  target_link_libraries(communicatorTest PRIVATE sphParallel fmt::fmt GTest::gtest)
+  foreach(ranks 1 2 3 4)
+    add_test(NAME MpiRanks.CommunicatorHaloAndMigrationOn${ranks}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+        $<TARGET_FILE:communicatorTest>)
+    set_tests_properties(MpiRanks.CommunicatorHaloAndMigrationOn${ranks} PROPERTIES LABELS unit
+      TIMEOUT 120 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+  endforeach()
+endif()
 sph_unit_test(mdbcTest unit/mdbcTest.cpp LIBS sphGeometry sphModels sphNeighbours sphParticles)
 sph_unit_test(shapesTest unit/shapesTest.cpp
   LIBS sphGeometry VTK::IOGeometry VTK::FiltersSources VTK::FiltersCore)

@@ -43,6 +43,14 @@ class ExactSum {
     special_ += other.special_;
   }
 
+  // Numbers whose exact sum is what this holds (its partials, and an inf or nan it met): for
+  // another rank to add() and so merge it.
+  std::vector<double> terms() const {
+    std::vector<double> t = partials_;
+    if (special_ != 0.0) t.push_back(special_);  // also when nan
+    return t;
+  }
+
   // The exact sum rounded to nearest (ties to even).
   double value() const {
     if (special_ != 0.0) return special_;  // also when nan

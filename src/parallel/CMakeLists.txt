@@ -1,4 +1,10 @@
-# Decomposed cases: the subdomains' boxes, decomposePar, reconstructPar (doc/parallel.md).
+# Decomposed cases: the subdomains' boxes, decomposePar, reconstructPar; with MPI the ranks'
+# communicator (doc/parallel.md).
 add_library(sphParallel decomposeParDict.cpp subdomainBoxes.cpp processorDirectories.cpp
   decomposePar.cpp reconstructPar.cpp)
 target_link_libraries(sphParallel PUBLIC sphIo sphCore PRIVATE sphPostProcess)
+if(SPHFOAM_MPI)
+  target_sources(sphParallel PRIVATE communicator.cpp)
+  target_link_libraries(sphParallel PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(sphParallel PUBLIC SPHFOAM_MPI=1)
+endif()

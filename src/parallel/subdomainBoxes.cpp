@@ -99,4 +99,28 @@ int SubdomainBoxes::owner(const io::Vec3& x) const {
   return 0;  // not reached for boxes that tile: every point is in one
 }
 
+double SubdomainBoxes::distance(std::size_t b, const io::Vec3& x) const {
+  const Box& box = boxes_[b];
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double below = box[a] == lo_[a] ? 0.0 : box[a] - x[a];
+    const double above = box[a + 3] == hi_[a] ? 0.0 : x[a] - box[a + 3];
+    const double d = std::max({0.0, below, above});
+    d2 += d * d;
+  }
+  return std::sqrt(d2);
+}
+
+std::vector<std::vector<std::size_t>> SubdomainBoxes::haloFor(int self,
+                                                              const std::vector<io::Vec3>& position,
+                                                              double radius) const {
+  std::vector<std::vector<std::size_t>> halo(boxes_.size());
+  for (std::size_t b = 0; b < boxes_.size(); ++b) {
+    if (static_cast<int>(b) == self) continue;
+    for (std::size_t i = 0; i < position.size(); ++i)
+      if (distance(b, position[i]) <= radius) halo[b].push_back(i);
+  }
+  return halo;
+}
+
 }  // namespace sph::parallel

@@ -31,6 +31,14 @@ class SubdomainBoxes {
   // an owner until the solver removes it).
   int owner(const io::Vec3& x) const;
 
+  // How far x is from box b (0 inside; its outer sides unbounded, as for owner()).
+  double distance(std::size_t b, const io::Vec3& x) const;
+
+  // The halo each other subdomain needs from subdomain self: for every b != self, the indices
+  // (in order) of the positions within radius of b's box; none for self.
+  std::vector<std::vector<std::size_t>> haloFor(int self, const std::vector<io::Vec3>& position,
+                                                double radius) const;
+
  private:
   std::vector<Box> boxes_;
   io::Vec3 lo_, hi_;  // the outer bounds of all boxes

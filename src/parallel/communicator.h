@@ -1,0 +1,41 @@
+#pragma once
+// The ranks of an MPI run (doc/parallel.md section 2): who this is, reductions that give every
+// rank the same bits as the serial run's (min, max, exact sums), and the exchange of byte
+// messages between every pair of ranks that halos and migrating particles travel in. Built
+// only with MPI (SPHFOAM_MPI).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/exactSum.h"
+
+namespace sph::parallel {
+
+class Communicator {
+ public:
+  // Starts MPI (threads: only the main one calls MPI, OpenMP's work between the calls).
+  // InputError if the MPI library cannot give that.
+  Communicator(int& argc, char**& argv);
+  ~Communicator();
+  Communicator(const Communicator&) = delete;
+  Communicator& operator=(const Communicator&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+  double min(double x) const;
+  double max(double x) const;
+  std::int64_t sum(std::int64_t x) const;
+  // The exact sum of every rank's partial sum, rounded once: the same bits on every rank, and
+  // those of one ExactSum over all the terms in any order (the serial run's).
+  double sum(const ExactSum& partial) const;
+
+  // Sends to[r] to rank r (to itself too) and returns what each rank sent to this one, in
+  // rank order. Every rank must call it, with size() messages (empty ones allowed).
+  std::vector<std::vector<std::byte>> exchange(const std::vector<std::vector<std::byte>>& to) const;
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace sph::parallel

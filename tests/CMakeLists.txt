@@ -116,6 +116,12 @@ sph_case_test(poiseuille2DValidationTest poiseuille2DValidationTest.cpp VALIDATI
 sph_case_test(damBreak3DTest damBreak3DTest.cpp)
 sph_case_test(spillway2DTest spillway2DTest.cpp)
 sph_case_test(meshBodyTest meshBodyTest.cpp)
+# sphFoam -parallel under mpirun against the serial run, byte for byte (doc/parallel.md).
+if(SPHFOAM_MPI)
+  sph_case_test(parallelTest parallelTest.cpp)
+  target_compile_definitions(parallelTest PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(parallelTest decomposePar reconstructPar)
+endif()
 # decomposePar and reconstructPar: round trips byte for byte, bad input (doc/parallel.md).
 sph_case_test(decomposeTest decomposeTest.cpp)
 target_link_libraries(decomposeTest PRIVATE sphParallel)

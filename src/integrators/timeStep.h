@@ -22,13 +22,14 @@ struct TimeStepLimits {
 
 template <int Dim>
 TimeStepLimits timeStepLimits(const Rates<Dim>& rates, const std::vector<PairState<Dim>>& state,
-                              const Kind* kind, double h) {
+                              const Kind* kind, double h, const std::uint8_t* counted = nullptr) {
   const std::size_t n = state.size();
   double maxAcc2 = 0.0, minAcoustic = std::numeric_limits<double>::infinity();
   const long count = static_cast<long>(n);
 #pragma omp parallel for reduction(max : maxAcc2) reduction(min : minAcoustic)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
+    if (counted && !counted[i]) continue;  // a parallel run's halo: its own rank counts it
     if (kind[i] == Kind::fluid) maxAcc2 = std::max(maxAcc2, rates.acceleration[i].squaredNorm());
     minAcoustic = std::min(minAcoustic, h / (state[i].soundSpeed + rates.maxMu[i]));
   }

@@ -37,10 +37,12 @@ namespace sph {
 // P (W; per metre of width in 2D) at the state packed for an evaluation. In parallel only for
 // many moving particles: a gate's few dozen cost less than the threads' meeting (which, on a
 // busy machine, waits for a descheduled thread).
+// The exact sum of the moving particles' powers, of those counted only where counted is given
+// (a parallel run's own particles, not its halo: design.md section 7.4, doc/parallel.md).
 template <int Dim, typename Kernel, ViscosityModel Viscosity>
-double movingBoundaryPower(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
-                           const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,
-                           bool parallel) {
+ExactSum movingBoundaryPower(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
+                             const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,
+                             bool parallel, const std::uint8_t* counted) {
   const Kernel kernel(coeff.h);
   const ArtificialViscosity av(coeff.alpha, coeff.beta, coeff.h, coeff.penetrationBeta);
   const long n = static_cast<long>(state.size());
@@ -51,7 +53,7 @@ double movingBoundaryPower(const std::vector<PairState<Dim>>& state, const std::
 #pragma omp for schedule(static)
     for (long jj = 0; jj < n; ++jj) {
       const std::size_t j = static_cast<std::size_t>(jj);
-      if (kind[j] != Kind::movingBoundary) continue;
+      if (kind[j] != Kind::movingBoundary || (counted && !counted[j])) continue;
       const PairState<Dim>& pj = state[j];
       double powerOfJ = 0.0;  // summed in list order (by neighbour id): deterministic
       for (const std::uint32_t* e = list.begin(j); e != list.end(j); ++e) {
@@ -88,7 +90,7 @@ double movingBoundaryPower(const std::vector<PairState<Dim>>& state, const std::
 #pragma omp critical(sphMovingBoundaryPower)
     total.merge(local);  // exact: the order the threads arrive in does not matter
   }
-  return total.value();
+  return total;
 }
 
 // The power function for the kernel and viscosity of a run; inactive (and free) without moving
@@ -118,12 +120,20 @@ class BoundaryPower {
 
   double operator()(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
                     const NeighbourList<Dim>& list, const InteractionCoefficients& coeff) const {
-    return function_ ? function_(state, kind, list, coeff, moving_ >= parallelFrom) : 0.0;
+    return sum(state, kind, list, coeff, nullptr).value();
+  }
+
+  // The power as an exact sum over the counted moving particles (all without counted).
+  ExactSum sum(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
+               const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,
+               const std::uint8_t* counted) const {
+    return function_ ? function_(state, kind, list, coeff, moving_ >= parallelFrom, counted) : ExactSum{};
   }
 
  private:
-  using Function = double (*)(const std::vector<PairState<Dim>>&, const std::vector<Kind>&,
-                              const NeighbourList<Dim>&, const InteractionCoefficients&, bool);
+  using Function = ExactSum (*)(const std::vector<PairState<Dim>>&, const std::vector<Kind>&,
+                                const NeighbourList<Dim>&, const InteractionCoefficients&, bool,
+                                const std::uint8_t*);
   static constexpr std::size_t parallelFrom = 2000;  // moving particles: from here in parallel
   std::size_t moving_ = 0;                           // moving boundary particles (never removed)
   Function function_ = nullptr;

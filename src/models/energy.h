@@ -57,15 +57,22 @@ class FluidEnergySums {
   FluidEnergy value() const {
     return {particles_, mass_.value(), kinetic_.value(), potential_.value(), internal_.value()};
   }
+  // The same, each sum merged over a parallel run's ranks by sum(ExactSum) and count(long).
+  template <typename Sum, typename Count>
+  FluidEnergy value(Sum&& sum, Count&& count) const {
+    return {count(particles_), sum(mass_), sum(kinetic_), sum(potential_), sum(internal_)};
+  }
 
  private:
   long particles_ = 0;
   ExactSum mass_, kinetic_, potential_, internal_;
 };
 
-// The sums over the fluid particles of p.
+// The sums over the fluid particles of p (those counted only, where counted is given: a
+// parallel run's own).
 template <int Dim>
-FluidEnergy fluidEnergy(const ParticleSet<Dim>& p, const Tait& eos, const Vec<Dim>& gravity) {
+FluidEnergySums fluidEnergySums(const ParticleSet<Dim>& p, const Tait& eos, const Vec<Dim>& gravity,
+                                const std::uint8_t* counted = nullptr) {
   constexpr long block = 4096;
   const long n = static_cast<long>(p.size());
   const long blocks = (n + block - 1) / block;
@@ -77,14 +84,19 @@ FluidEnergy fluidEnergy(const ParticleSet<Dim>& p, const Tait& eos, const Vec<Di
     for (long b = 0; b < blocks; ++b) {
       for (long ii = b * block; ii < std::min(n, (b + 1) * block); ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
-        if (p.kind[i] != Kind::fluid) continue;
+        if (p.kind[i] != Kind::fluid || (counted && !counted[i])) continue;
         local.add<Dim>(p.mass[i], p.position[i], p.velocity[i], p.density[i], eos, gravity);
       }
     }
 #pragma omp critical(sphFluidEnergySums)
     total.merge(local);  // exact: the order the threads arrive in does not matter
   }
-  return total.value();
+  return total;
+}
+
+template <int Dim>
+FluidEnergy fluidEnergy(const ParticleSet<Dim>& p, const Tait& eos, const Vec<Dim>& gravity) {
+  return fluidEnergySums(p, eos, gravity).value();
 }
 
 }  // namespace sph

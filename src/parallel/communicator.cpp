@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -12,9 +13,9 @@
 
 namespace sph::parallel {
 
-Communicator::Communicator(int& argc, char**& argv) {
+Communicator::Communicator() {
   int provided = MPI_THREAD_SINGLE;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   if (provided < MPI_THREAD_FUNNELED) {
     MPI_Finalize();
     throw InputError("the MPI library does not allow OpenMP threads beside it (MPI_THREAD_FUNNELED)");
@@ -24,6 +25,11 @@ Communicator::Communicator(int& argc, char**& argv) {
 }
 
 Communicator::~Communicator() { MPI_Finalize(); }
+
+void Communicator::abort(int code) const {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::abort();  // not reached
+}
 
 double Communicator::min(double x) const {
   double y = x;

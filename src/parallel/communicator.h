@@ -13,14 +13,17 @@ namespace sph::parallel {
 
 class Communicator {
  public:
-  // Starts MPI (threads: only the main one calls MPI, OpenMP's work between the calls).
+  // Starts MPI (threads: only the main one calls MPI, OpenMP's work between the calls); mpirun
+  // passes nothing on the command line.
   // InputError if the MPI library cannot give that.
-  Communicator(int& argc, char**& argv);
+  Communicator();
   ~Communicator();
   Communicator(const Communicator&) = delete;
   Communicator& operator=(const Communicator&) = delete;
 
   int rank() const { return rank_; }
+  // Ends every rank's process (MPI_Abort): for an error found by one rank alone.
+  [[noreturn]] void abort(int code) const;
   int size() const { return size_; }
 
   double min(double x) const;

@@ -83,7 +83,9 @@ bool RunTime::loop() {
     return stop();
   }
   started_ = true;
-  if (const int signal = withCase ? pendingSignal.load() : 0) {
+  int pending = withCase ? pendingSignal.load() : 0;
+  if (combineSignals_) pending = combineSignals_(pending);  // every rank stops at the same step
+  if (const int signal = pending) {
     writeIfNew();
     log::info("\nStopped by signal {} at t = {}: state in {}", signal, value_, timeName());
     return stop(signal == SIGINT ? exitCode::interrupted : exitCode::terminated);

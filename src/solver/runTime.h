@@ -53,6 +53,9 @@ class RunTime {
   // each stop logged. Re-reads controlDict first where it changed (runTimeModifiable). The
   // first call catches SIGINT and SIGTERM: the first one stops the run here, a second kills.
   bool loop();
+  // A parallel run's ranks see a signal at different steps: loop() asks combine (each rank's
+  // pending signal, 0 for none) for the one they all act on.
+  void combineSignalsWith(std::function<int(int)> combine) { combineSignals_ = std::move(combine); }
   // ok, or after a signal interrupted (SIGINT) or terminated (SIGTERM).
   int exitStatus() const { return exitStatus_; }
 
@@ -101,6 +104,7 @@ class RunTime {
   std::optional<FileStamp> controlDictStamp_;
   RestStep rest_;
   std::function<void()> write_;
+  std::function<int(int)> combineSignals_;  // unset: this process's own
   double value_ = 0.0;
   long index_ = 0;
   double deltaT_ = 0.0;

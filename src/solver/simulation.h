@@ -45,10 +45,24 @@ struct SimulationSetup {
 
 // The setup of a run from its particles (domain, bodies) and the dictionaries read; the motion
 // dictionary may be absent (then moving bodies stay put, with a warning).
+// Which bodies of the file have moving particles (index: body id).
+inline std::vector<bool> movingBodies(const io::ParticleFileData& particles) {
+  std::vector<bool> moves(particles.bodyNames.size(), false);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const auto b = static_cast<std::size_t>(particles.body[i]);
+    if (particles.kind[i] == static_cast<std::uint8_t>(Kind::movingBoundary) && b < moves.size())
+      moves[b] = true;
+  }
+  return moves;
+}
+
+// bodyMoves: which bodies move (movingBodies(particles) unless given: a parallel run's
+// subdomain holds only some of them).
 template <int Dim>
 SimulationSetup<Dim> makeSimulationSetup(const io::ParticleFileData& particles,
                                          const ModelSettings& models, const FluidProperties& fluid,
-                                         const Dictionary* motionDict) {
+                                         const Dictionary* motionDict,
+                                         std::optional<std::vector<bool>> bodyMoves = std::nullopt) {
   SimulationSetup<Dim> setup;
   setup.models = models;
   setup.fluid = fluid;
@@ -61,16 +75,10 @@ SimulationSetup<Dim> makeSimulationSetup(const io::ParticleFileData& particles,
     setup.domain.outflow[2 * a] = particles.outflow[2 * xyz];
     setup.domain.outflow[2 * a + 1] = particles.outflow[2 * xyz + 1];
   }
-  std::vector<bool> bodyMoves(particles.bodyNames.size(), false);
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto b = static_cast<std::size_t>(particles.body[i]);
-    if (particles.kind[i] == static_cast<std::uint8_t>(Kind::movingBoundary) && b < bodyMoves.size()) {
-      bodyMoves[b] = true;
-    }
-  }
+  const std::vector<bool> moves = bodyMoves ? *bodyMoves : movingBodies(particles);
   if (motionDict) {
-    setup.boundaries.motions = readMotions<Dim>(*motionDict, particles.bodyNames, bodyMoves);
-  } else if (std::find(bodyMoves.begin(), bodyMoves.end(), true) != bodyMoves.end()) {
+    setup.boundaries.motions = readMotions<Dim>(*motionDict, particles.bodyNames, moves);
+  } else if (std::find(moves.begin(), moves.end(), true) != moves.end()) {
     log::warning("no constant/motionProperties: moving bodies stay put");
   }
   return setup;
@@ -155,7 +163,7 @@ class Simulation {
       for (std::size_t i = 0; i < particles_.size(); ++i)
         if (isBoundary(particles_.kind[i])) particles_.density[i] = state_[i].density;
     }
-    TimeStepLimits limits = timeStepLimits(ratesNow_, state_, particles_.kind.data(), h_);
+    TimeStepLimits limits = timeStepLimits(ratesNow_, state_, particles_.kind.data(), h_, counted());
     limits.viscous = viscousStepLimit();
     return limits;
   }
@@ -192,7 +200,8 @@ class Simulation {
     // evaluation, whose rates made the step) times dt.
     if (boundaryPower_.active()) {
       const auto timed = phases_.time(Phase::forces);
-      boundaryWork_ += dt * boundaryPower_(state_, particles_.kind, neighbours_, coefficients_);
+      lastPower_ = boundaryPower_.sum(state_, particles_.kind, neighbours_, coefficients_, counted());
+      boundaryWork_ += dt * lastPower_.value();
     }
     if (shifting_) shifting_->shift(particles_.kind, dt, particles_.position);
     if (setup_.models.noPenetration) {
@@ -222,6 +231,7 @@ class Simulation {
     const double lo = setup_.models.densityMin * eos_.rho0,
                  hi = setup_.models.densityMax * eos_.rho0;
     const auto what = [&](std::size_t i) -> int {  // 0: sound
+      if (!counts(i)) return 0;  // a parallel run's halo: its own rank checks it
       const double rho = particles_.density[i];
       if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
           !std::isfinite(rho)) {
@@ -269,7 +279,7 @@ class Simulation {
   std::pair<double, double> fluidDensityRange() const {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-      if (particles_.kind[i] != Kind::fluid) continue;
+      if (particles_.kind[i] != Kind::fluid || !counts(i)) continue;
       lo = std::min(lo, particles_.density[i]);
       hi = std::max(hi, particles_.density[i]);
     }
@@ -334,11 +344,21 @@ class Simulation {
   // Work done on the fluid by the moving boundaries since the start of the case (restored on
   // restart), now and before the last step.
   double boundaryWork() const { return boundaryWork_; }
+  // The power of the moving boundaries over the last step, as an exact sum (over the counted
+  // particles): a parallel run merges the ranks' (doc/parallel.md section 2).
+  const ExactSum& lastBoundaryPower() const { return lastPower_; }
   double previousBoundaryWork() const { return previous_.boundaryWork; }
   void setBoundaryWork(double work) { boundaryWork_ = work; }
   double smoothingLength() const { return h_; }
   const Tait& equationOfState() const { return eos_; }
   const SimulationSetup<Dim>& setup() const { return setup_; }
+
+  // A parallel run's local set holds its own particles and a halo of other ranks' (doc/
+  // parallel.md section 2): counted[i] (in the order of the particles as given) says which are
+  // its own; only those enter the time step limits, the breakdown check, the density range, the
+  // speeds and the boundary power. Before the first evaluate().
+  void countOnly(std::vector<std::uint8_t> counted) { counted_ = std::move(counted); }
+  bool counts(std::size_t i) const { return counted_.empty() || counted_[i] != 0; }
 
  private:
   struct SavedState {
@@ -349,6 +369,8 @@ class Simulation {
     long stepIndex = 0;
     double boundaryWork = 0.0;
   };
+
+  const std::uint8_t* counted() const { return counted_.empty() ? nullptr : counted_.data(); }
 
   bool periodic() const {
     return std::find(setup_.domain.periodic.begin(), setup_.domain.periodic.end(), true) !=
@@ -371,7 +393,7 @@ class Simulation {
   double maxSpeed(bool boundaries) const {
     double v2 = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-      if (isBoundary(particles_.kind[i]) == boundaries)
+      if (isBoundary(particles_.kind[i]) == boundaries && counts(i))
         v2 = std::max(v2, particles_.velocity[i].squaredNorm());
     }
     return std::sqrt(v2);
@@ -413,7 +435,13 @@ class Simulation {
   // Memory in cell order (neighbours close in memory), then fresh lists. Results do not
   // depend on when this happens: sums run in neighbour-id order.
   void reorderAndRebuild() {
-    particles_.reorder(neighbours_.cellOrder(particles_.position, particles_.id));
+    const std::vector<std::uint32_t> order = neighbours_.cellOrder(particles_.position, particles_.id);
+    particles_.reorder(order);
+    if (!counted_.empty()) {
+      std::vector<std::uint8_t> counted(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k) counted[k] = counted_[order[k]];
+      counted_.swap(counted);
+    }
     neighbours_.build(particles_.position, particles_.id, particles_.kind);
   }
 
@@ -457,6 +485,8 @@ class Simulation {
   long putBack_ = 0;
   BoundaryPower<Dim> boundaryPower_{setup_.models, particles_.kind};  // inactive: no moving ones
   double boundaryWork_ = 0.0;
+  ExactSum lastPower_;  // the moving boundaries' power over the last step (counted ones)
+  std::vector<std::uint8_t> counted_;  // empty: every particle counts (see countOnly)
   PhaseClock phases_;
   double time_;
   long stepIndex_;

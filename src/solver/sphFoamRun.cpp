@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -25,7 +27,12 @@
 #include "models/fluidProperties.h"
 #include "models/modelSettings.h"
 #include "motion/motion.h"
+#ifdef SPHFOAM_MPI
+#include "parallel/communicator.h"
+#endif
 #include "solver/breakdownDiagnosis.h"
+#include "solver/caseInput.h"
+#include "solver/parallelRun.h"
 #include "solver/caseState.h"
 #include "solver/energyBookkeeping.h"
 #include "solver/functionObjectList.h"
@@ -41,84 +48,6 @@ namespace fs = std::filesystem;
 namespace sph {
 
 namespace {
-
-// Everything read from the case before the time loop starts.
-struct CaseInput {
-  fs::path caseDir;
-  RunControl control;
-  std::optional<FileStamp> controlDictStamp;
-  io::ParticleFileData start;
-  TimeState startTime;
-  std::string startName;
-  bool finished = false;  // the latest time is at endTime already
-  FluidProperties fluid;
-  ModelSettings models;
-  std::optional<Dictionary> motionDict;
-  FunctionObjectList functions;
-};
-
-// Picks the start time directory as controlDict's startFrom says.
-io::TimeDirectory startDirectory(const fs::path& caseDir, const RunControl& control,
-                                 const std::string& controlFile) {
-  const auto times = io::listTimeDirectories(caseDir);
-  if (times.empty()) {
-    throw InputError(fmt::format("{}: startFrom: no time directory in '{}' (run preProcess first)",
-                                 controlFile, caseDir.string()));
-  }
-  switch (control.startFrom) {
-    case RunControl::StartFrom::firstTime: return times.front();
-    case RunControl::StartFrom::latestTime: return times.back();
-    case RunControl::StartFrom::startTime: break;
-  }
-  for (const auto& t : times) {
-    if (std::abs(t.value - control.startTime) <= 1e-12 * std::max(1.0, control.startTime)) return t;
-  }
-  throw InputError(fmt::format("{}: startTime: no time directory {} in '{}'", controlFile,
-                               io::timeName(control.startTime, control.timePrecision),
-                               caseDir.string()));
-}
-
-CaseInput readCase(const fs::path& caseDir) {
-  // A run that could not write its results is stopped before it computes them.
-  if (access(caseDir.c_str(), W_OK) != 0) {
-    throw InputError(fmt::format(
-        "{}: the case directory is not writable ({}); sphFoam writes its time directories there",
-        caseDir.string(), std::strerror(errno)));
-  }
-  CaseInput in;
-  in.caseDir = caseDir;
-  const fs::path controlFile = caseDir / "system" / "controlDict";
-  const Dictionary controlDict = Dictionary::read(controlFile);
-  in.control = readRunControl(controlDict);
-  in.controlDictStamp = fileStamp(controlFile);
-  in.functions = FunctionObjectList(controlDict, caseDir, in.control.timePrecision);
-
-  const io::TimeDirectory start = startDirectory(caseDir, in.control, controlFile.string());
-  const fs::path startDir = caseDir / start.name;
-  in.start = io::readParticles(startDir / "particles.vtp");
-  in.startTime = readTimeState(startDir, start.value);
-  in.startName = start.name;
-  // Restarting a finished case from its latest time has nothing left to do (as in OpenFOAM);
-  // an explicit start at or after endTime is a mistake.
-  in.finished = in.control.startFrom == RunControl::StartFrom::latestTime &&
-                in.control.endTime <= in.startTime.value;
-  if (!in.finished && in.control.endTime <= in.startTime.value) {
-    controlDict.fail("endTime", fmt::format("must be after the start time {} ({}), got {}",
-                                            start.name, in.startTime.value, in.control.endTime));
-  }
-
-  const Dictionary fluidDict = Dictionary::read(caseDir / "constant" / "fluidProperties");
-  in.fluid = readFluidProperties(fluidDict, in.start.referenceDepth, in.start.dimension);
-  const Dictionary schemesDict = Dictionary::read(caseDir / "system" / "sphSchemes");
-  in.models = readModelSettings(schemesDict);
-  const fs::path motionFile = caseDir / "constant" / "motionProperties";
-  if (fs::exists(motionFile)) in.motionDict = Dictionary::read(motionFile);
-
-  log::settings(controlFile.string(), controlDict.settings());
-  log::settings(fluidDict.fileName(), fluidDict.settings());
-  log::settings(schemesDict.fileName(), schemesDict.settings());
-  return in;
-}
 
 // The time loop of sphFoam: the clock (RunTime) steps the simulation; the observers (energy
 // bookkeeping, breakdown diagnosis) and the function objects watch it; the state is written at
@@ -379,12 +308,31 @@ class TimeLoop {
 
 int sphFoamMain(int argc, char** argv) {
   io::captureVtkErrors();
+  // -parallel: MPI first, so that only rank 0 prints (the banner, the log), as OpenFOAM's master.
+  const bool parallelRun = std::any_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "-parallel") == 0; });
+#ifdef SPHFOAM_MPI
+  std::optional<parallel::Communicator> world;
+  if (parallelRun) {
+    world.emplace();
+    if (world->rank() != 0 && !std::freopen("/dev/null", "w", stdout))
+      throw std::runtime_error("cannot silence the output of the ranks after the first");
+  }
+#endif
   return runApplication(
       argc, argv, "sphFoam",
       "Weakly-compressible SPH solver for free-surface flows: advances the particles of a case "
       "from its start time directory to endTime.",
-      [](const Arguments&, const fs::path& caseDir) {
-        CaseInput in = readCase(caseDir);
+      [&](const Arguments&, const fs::path& caseDir) {
+        if (parallelRun) {
+#ifdef SPHFOAM_MPI
+          return runParallel(caseDir, *world);
+#else
+          throw InputError(
+              "-parallel: this sphFoam was built without MPI (install libopenmpi-dev and build "
+              "again: doc/parallel.md)");
+#endif
+        }
+        CaseInput in = readCase(caseDir, caseDir);
         if (in.finished) {
           log::info("The latest time {} is at or after endTime {}: nothing to do\nEnd",
                     in.startName, in.control.endTime);
@@ -392,7 +340,9 @@ int sphFoamMain(int argc, char** argv) {
         }
         if (in.start.dimension == 2) return TimeLoop<2>(std::move(in)).run();
         return TimeLoop<3>(std::move(in)).run();
-      });
+      },
+      {{"parallel", "", "run a decomposed case (decomposePar) over the ranks of mpirun, each in "
+                        "its processor directory (doc/parallel.md)"}});
 }
 
 }  // namespace sph

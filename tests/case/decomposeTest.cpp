@@ -62,13 +62,12 @@ void expectRoundTripIsBitwise(const Case& c, const std::array<int, 3>& n, const 
   const RunResult r = joined.run("reconstructPar", 1);
   ASSERT_EQ(r.exitCode, 0) << layout << ": " << r.errors;
   for (const auto& t : c.times()) {
-    EXPECT_EQ(readText(joined.dir() / t.name / "particles.vtp"), readText(c.dir() / t.name / "particles.vtp"))
+    EXPECT_TRUE(readText(joined.dir() / t.name / "particles.vtp") == readText(c.dir() / t.name / "particles.vtp"))
         << layout << ": particles.vtp of " << t.name << " differs after the round trip";
-    EXPECT_EQ(readText(joined.dir() / t.name / "uniform" / "time"),
-              readText(c.dir() / t.name / "uniform" / "time"))
+    EXPECT_TRUE(readText(joined.dir() / t.name / "uniform" / "time") == readText(c.dir() / t.name / "uniform" / "time"))
         << layout << " at " << t.name;
   }
-  EXPECT_EQ(readText(joined.dir() / "particles.pvd"), readText(c.dir() / "particles.pvd")) << layout;
+  EXPECT_TRUE(readText(joined.dir() / "particles.pvd") == readText(c.dir() / "particles.pvd")) << layout;
 }
 
 }  // namespace
@@ -169,7 +168,7 @@ TEST(DecomposePar, ReconstructParWritesTheChosenTimesOnly) {
   const auto start = fs::last_write_time(c.dir() / "0" / "particles.vtp");
   const RunResult r = c.run("reconstructPar", 1, "-newTimes");
   ASSERT_EQ(r.exitCode, 0) << r.errors;
-  EXPECT_EQ(readText(c.dir() / "0.01" / "particles.vtp"), whole);
+  EXPECT_TRUE(readText(c.dir() / "0.01" / "particles.vtp") == whole);
   EXPECT_EQ(fs::last_write_time(c.dir() / "0.02" / "particles.vtp"), before);
   EXPECT_EQ(fs::last_write_time(c.dir() / "0" / "particles.vtp"), start);
 }

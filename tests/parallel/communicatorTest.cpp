@@ -170,7 +170,7 @@ TEST(Migration, MovedParticlesEndOnTheRankWhoseBoxOwnsThem) {
 }  // namespace sph::parallel
 
 int main(int argc, char** argv) {
-  sph::parallel::Communicator world(argc, argv);
+  sph::parallel::Communicator world;
   sph::parallel::world = &world;
   testing::InitGoogleTest(&argc, argv);
   // One rank reports; every rank's failures still fail mpirun through its exit code.

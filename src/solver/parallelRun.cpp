@@ -1,0 +1,392 @@
+#include "solver/parallelRun.h"
+
+#include <chrono>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "core/errors.h"
+#include "core/log.h"
+#include "io/particleConversion.h"
+#include "models/energy.h"
+#include "parallel/communicator.h"
+#include "parallel/processorDirectories.h"
+#include "parallel/subdomainBoxes.h"
+#include "solver/caseInput.h"
+#include "solver/caseState.h"
+#include "solver/runTime.h"
+#include "solver/simulation.h"
+#include "solver/timeWriter.h"
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One particle as it travels between ranks (halo, migration): all that a ParticleSet holds.
+template <int Dim>
+struct Travelling {
+  double position[Dim], reference[Dim], ghost[Dim], velocity[Dim];
+  double density, mass;
+  std::int64_t id;
+  std::int32_t body;
+  std::uint8_t kind;
+};
+static_assert(std::is_trivially_copyable_v<Travelling<2>> && std::is_trivially_copyable_v<Travelling<3>>);
+
+template <int Dim>
+std::vector<std::byte> pack(const ParticleSet<Dim>& p, const std::vector<std::size_t>& indices) {
+  std::vector<Travelling<Dim>> out(indices.size(), Travelling<Dim>{});
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    const std::size_t i = indices[k];
+    Travelling<Dim>& t = out[k];
+    for (int a = 0; a < Dim; ++a) {
+      t.position[a] = p.position[i][a];
+      t.reference[a] = p.referencePosition[i][a];
+      t.ghost[a] = p.ghostOffset.empty() ? 0.0 : p.ghostOffset[i][a];
+      t.velocity[a] = p.velocity[i][a];
+    }
+    t.density = p.density[i];
+    t.mass = p.mass[i];
+    t.id = p.id[i];
+    t.body = p.body[i];
+    t.kind = static_cast<std::uint8_t>(p.kind[i]);
+  }
+  std::vector<std::byte> bytes(out.size() * sizeof(Travelling<Dim>));
+  if (!bytes.empty()) std::memcpy(bytes.data(), out.data(), bytes.size());
+  return bytes;
+}
+
+// Appends the particles of a message to p (ghost offsets only where the case has them).
+template <int Dim>
+void append(ParticleSet<Dim>& p, const std::vector<std::byte>& bytes, bool withGhosts) {
+  std::vector<Travelling<Dim>> in(bytes.size() / sizeof(Travelling<Dim>));
+  if (!in.empty()) std::memcpy(in.data(), bytes.data(), in.size() * sizeof(Travelling<Dim>));
+  for (const Travelling<Dim>& t : in) {
+    Vec<Dim> x, ref, ghost, v;
+    for (int a = 0; a < Dim; ++a) {
+      x[a] = t.position[a];
+      ref[a] = t.reference[a];
+      ghost[a] = t.ghost[a];
+      v[a] = t.velocity[a];
+    }
+    p.position.push_back(x);
+    p.referencePosition.push_back(ref);
+    if (withGhosts) p.ghostOffset.push_back(ghost);
+    p.velocity.push_back(v);
+    p.density.push_back(t.density);
+    p.mass.push_back(t.mass);
+    p.id.push_back(t.id);
+    p.body.push_back(t.body);
+    p.kind.push_back(static_cast<Kind>(t.kind));
+  }
+}
+
+template <int Dim>
+std::vector<io::Vec3> positionsXyz(const ParticleSet<Dim>& p) {
+  std::vector<io::Vec3> x(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) x[i] = toXyz<Dim>(p.position[i]);
+  return x;
+}
+
+// The message of the lowest rank whose `mine` is not empty, on rank 0 (the others get "" but
+// know that one failed); nullopt where none did. Every rank must call it.
+std::optional<std::string> firstError(const parallel::Communicator& world, const std::string& mine) {
+  const int first = static_cast<int>(world.min(mine.empty() ? world.size() : world.rank()));
+  if (first == world.size()) return std::nullopt;
+  std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(world.size()));
+  if (world.rank() == first)
+    to[0].assign(reinterpret_cast<const std::byte*>(mine.data()),
+                 reinterpret_cast<const std::byte*>(mine.data()) + mine.size());
+  const auto from = world.exchange(to);
+  const auto& message = from[static_cast<std::size_t>(first)];
+  return std::string(reinterpret_cast<const char*>(message.data()), message.size());
+}
+
+// What -parallel does not run yet, as the one-line error naming the entry (doc/parallel.md 2.4).
+void refuseWhatIsNotParallelYet(const CaseInput& in, const fs::path& caseDir) {
+  const std::string schemes = (caseDir / "system" / "sphSchemes").string();
+  const auto refuse = [&](const std::string& where, const std::string& what) {
+    throw InputError(fmt::format("{}: {}: not run in parallel yet (doc/parallel.md section 2.4); run "
+                                 "the case serially (reconstructPar first)",
+                                 where, what));
+  };
+  if (in.models.boundary == BoundaryModel::mDBC) refuse(schemes, "boundary.model: mDBC");
+  if (in.models.turbulence == TurbulenceModel::sps) refuse(schemes, "turbulence.model: sps");
+  if (in.models.shifting == ShiftingModel::fickian) refuse(schemes, "shifting.model: fickian");
+  const std::string start = (caseDir / "system" / "preProcessDict").string();
+  for (bool p : in.start.periodic)
+    if (p) refuse(start, "domain.periodic");
+  for (bool o : in.start.outflow)
+    if (o) refuse(start, "domain.outflow");
+  if (!in.functions.empty())
+    refuse((caseDir / "system" / "controlDict").string(),
+           "functions (run the post-processing utilities after reconstructPar)");
+}
+
+// The bodies with moving particles on any rank.
+std::vector<bool> movingBodiesOfAll(const io::ParticleFileData& start, const parallel::Communicator& world) {
+  std::vector<bool> moves = movingBodies(start);
+  for (std::size_t b = 0; b < moves.size(); ++b) moves[b] = world.max(moves[b] ? 1.0 : 0.0) > 0.0;
+  return moves;
+}
+
+template <int Dim>
+class ParallelRun {
+ public:
+  ParallelRun(CaseInput in, const parallel::Communicator& world)
+      : in_(std::move(in)),
+        world_(world),
+        boxes_(in_.start.subdomainBoxes),
+        setup_(makeSimulationSetup<Dim>(in_.start, in_.models, in_.fluid,
+                                        in_.motionDict ? &*in_.motionDict : nullptr,
+                                        movingBodiesOfAll(in_.start, world))),
+        time_(in_.startTime.value),
+        stepIndex_(in_.startTime.index),
+        boundaryWork_(in_.startTime.boundaryWork),
+        writer_(parallel::processorDirectory(in_.caseDir, world.rank())),
+        metadata_(in_.start) {
+    // The start state as the serial run's Simulation makes it (boundaries placed from the
+    // motions where the file holds no reference positions).
+    Simulation<Dim> start(setup(), io::toParticleSet<Dim>(in_.start), time_, stepIndex_);
+    own_ = start.particles();
+    eos_ = start.equationOfState();
+    h_ = start.smoothingLength();
+    rest_ = {h_, eos_.c0, start.viscousStepLimit()};
+    // Every pass over neighbours within a step reaches a support plus the skin further.
+    const int passes = Simulation<Dim>::Integrator::evaluationsPerStep + (in_.models.shepard ? 1 : 0);
+    haloRadius_ = passes * (2.0 * h_ + start.neighbourList().skin());
+    withGhosts_ = world_.max(own_.ghostOffset.empty() ? 0.0 : 1.0) > 0.0;
+    moving_ = world_.sum(static_cast<std::int64_t>(own_.count(Kind::movingBoundary))) > 0;
+    gravity_ = fromXyz<Dim>(in_.fluid.g);
+  }
+
+  int run() {
+    const FluidEnergy startEnergy = energy();
+    initialEnergy_ = in_.startTime.initialEnergy.value_or(startEnergy.mechanical());
+    RunTime runTime(in_.caseDir, in_.control, in_.controlDictStamp, time_, stepIndex_, rest_,
+                    [this] { write(); });
+    runTime.combineSignalsWith([this](int signal) { return static_cast<int>(world_.max(signal)); });
+    runTime_ = &runTime;
+    const std::int64_t particles = world_.sum(static_cast<std::int64_t>(own_.size()));
+    log::info("Parallel: {} ranks, {} particles ({} on this rank, the most {}), halo {:.4g} m "
+              "({} passes of the support and skin a step)",
+              world_.size(), particles, own_.size(),
+              static_cast<long>(world_.max(static_cast<double>(own_.size()))), haloRadius_,
+              Simulation<Dim>::Integrator::evaluationsPerStep + (in_.models.shepard ? 1 : 0));
+    log::info("Starting time loop at t = {} (step {})\n", runTime.value(), runTime.timeIndex());
+    const auto wallStart = std::chrono::steady_clock::now();
+    const long firstStep = runTime.timeIndex();
+    long stepsAtWrite = firstStep;
+    double particleSteps = 0.0;
+    int exitCode = exitCode::ok;
+    while (runTime.loop()) {
+      const std::int64_t now = world_.sum(static_cast<std::int64_t>(own_.size()));
+      if (!runTime.advance(*this)) {
+        log::info("sphFoam: numerical breakdown at t = {}: the stable time step collapsed below {:.4g} s",
+                  runTime.value(), runTime.deltaTFloor());
+        exitCode = exitCode::breakdown;
+        break;
+      }
+      particleSteps += static_cast<double>(now);
+      if (const auto broken = firstError(world_, broken_)) {
+        if (world_.rank() == 0)
+          fmt::print(stderr, "sphFoam: numerical breakdown at t = {} (step {}): {}; last good state "
+                             "in the last written time\n",
+                     runTime.value(), runTime.timeIndex(), *broken);
+        exitCode = exitCode::breakdown;
+        break;
+      }
+      if (runTime.writeTime()) {
+        write();
+        progress(runTime, wallStart, runTime.timeIndex() - stepsAtWrite);
+        stepsAtWrite = runTime.timeIndex();
+      }
+    }
+    if (exitCode == exitCode::ok) exitCode = runTime.exitStatus();
+    writer_.finish();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    log::info("\nEnd of run: t = {:.12g}, {} steps, {} particles, {} ranks", runTime.value(),
+              runTime.timeIndex() - firstStep, world_.sum(static_cast<std::int64_t>(own_.size())),
+              world_.size());
+    log::info("Wall time {:.3f} s, {:.4g} particle-steps per second", wall,
+              wall > 0 ? particleSteps / wall : 0.0);
+    runTime_ = nullptr;
+    return exitCode;
+  }
+
+  // One step for RunTime::advance: the halo from the other ranks, the rates of this rank's
+  // particles and the stable step over all ranks' own particles.
+  TimeStepLimits evaluate() {
+    const auto lists = boxes_.haloFor(world_.rank(), positionsXyz(own_), haloRadius_);
+    std::vector<std::vector<std::byte>> to(boxes_.size());
+    for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(own_, lists[b]);
+    ParticleSet<Dim> local = own_;
+    for (const auto& message : world_.exchange(to)) append(local, message, withGhosts_);
+    std::vector<std::uint8_t> counted(local.size(), 0);
+    std::fill(counted.begin(), counted.begin() + static_cast<long>(own_.size()), 1);
+    sim_.emplace(setup(), std::move(local), time_, stepIndex_);
+    sim_->countOnly(std::move(counted));
+    TimeStepLimits limits = sim_->evaluate();
+    limits.force = world_.min(limits.force);
+    limits.acoustic = world_.min(limits.acoustic);
+    limits.viscous = world_.min(limits.viscous);
+    return limits;
+  }
+
+  // The step; then each particle goes to the rank whose box owns it.
+  void advance(double dt, double end) {
+    sim_->advance(dt, end);
+    broken_ = sim_->breakdown();
+    if (moving_) boundaryWork_ += dt * world_.sum(sim_->lastBoundaryPower());
+    time_ = end;
+    ++stepIndex_;
+    const ParticleSet<Dim>& p = sim_->particles();
+    std::vector<std::vector<std::size_t>> leaving(boxes_.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (sim_->counts(i)) leaving[static_cast<std::size_t>(boxes_.owner(toXyz<Dim>(p.position[i])))].push_back(i);
+    std::vector<std::vector<std::byte>> to(boxes_.size());
+    for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(p, leaving[b]);
+    own_ = ParticleSet<Dim>{};
+    for (const auto& message : world_.exchange(to)) append(own_, message, withGhosts_);
+    sim_.reset();
+  }
+
+ private:
+  SimulationSetup<Dim> setup() const { return setup_; }  // a copy for each step's Simulation
+
+  FluidEnergy energy() const {
+    const FluidEnergySums sums = fluidEnergySums(own_, eos_, gravity_);
+    return sums.value([&](const ExactSum& s) { return world_.sum(s); },
+                      [&](long n) { return static_cast<long>(world_.sum(static_cast<std::int64_t>(n))); });
+  }
+
+  // This rank's particles as processor<rank>/<time>/, with the boxes of all.
+  void write() {
+    io::fillParticleData(own_, [&](double rho) { return eos_.pressure(rho); }, metadata_);
+    if (moving_ && metadata_.referencePosition.empty()) {  // as the serial run writes them
+      const auto order = own_.idOrder();
+      metadata_.referencePosition.resize(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k)
+        metadata_.referencePosition[k] = toXyz<Dim>(own_.referencePosition[order[k]]);
+    }
+    metadata_.time = runTime_->value();
+    metadata_.subdomain = world_.rank();
+    metadata_.subdomainBoxes = boxes_.boxes();
+    TimeState t;
+    t.value = runTime_->value();
+    t.index = runTime_->timeIndex();
+    t.deltaT = runTime_->deltaT();
+    t.boundaryWork = boundaryWork_;
+    t.initialEnergy = initialEnergy_;
+    writer_.write(metadata_, t, runTime_->writeName(t.value), runTime_->writeSettings(),
+                  runTime_->control().purgeWrite);
+  }
+
+  void progress(const RunTime& runTime, std::chrono::steady_clock::time_point wallStart, long steps) const {
+    double rhoLo = std::numeric_limits<double>::infinity(), rhoHi = -rhoLo, v2 = 0.0;
+    for (std::size_t i = 0; i < own_.size(); ++i) {
+      if (own_.kind[i] != Kind::fluid) continue;
+      rhoLo = std::min(rhoLo, own_.density[i]);
+      rhoHi = std::max(rhoHi, own_.density[i]);
+      v2 = std::max(v2, own_.velocity[i].squaredNorm());
+    }
+    rhoLo = world_.min(rhoLo);
+    rhoHi = world_.max(rhoHi);
+    v2 = world_.max(v2);
+    const FluidEnergy e = energy();
+    const std::int64_t particles = world_.sum(static_cast<std::int64_t>(own_.size()));
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    log::info("Time = {:<8} deltaT = {:.4e}  steps = {:<7} particles = {}  max|U| = {:.4f} m/s  "
+              "rho = [{:.2f}, {:.2f}]  E = {:.6g} {}  elapsed = {:.2f} s",
+              runTime.timeName(), runTime.deltaT(), steps, particles, std::sqrt(v2), rhoLo, rhoHi,
+              e.mechanical(), Dim == 2 ? "J/m" : "J", elapsed);
+    std::fflush(stdout);
+  }
+
+  CaseInput in_;
+  const parallel::Communicator& world_;
+  parallel::SubdomainBoxes boxes_;
+  SimulationSetup<Dim> setup_;
+  ParticleSet<Dim> own_;  // this rank's particles
+  std::optional<Simulation<Dim>> sim_;  // own_ and the halo, for one step
+  Tait eos_{1000.0, 7.0, 1.0};
+  double h_ = 0.0, haloRadius_ = 0.0;
+  RestStep rest_;
+  bool withGhosts_ = false, moving_ = false;
+  Vec<Dim> gravity_ = Vec<Dim>::Zero();
+  double time_;
+  long stepIndex_;
+  double boundaryWork_;
+  double initialEnergy_ = 0.0;
+  std::string broken_;  // what the last step broke on this rank ("" if sound)
+  TimeWriter writer_;
+  io::ParticleFileData metadata_;  // the field data; particle arrays refilled at writes
+  RunTime* runTime_ = nullptr;     // while run() runs
+};
+
+}  // namespace
+
+int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
+  std::optional<CaseInput> in;
+  std::string error;
+  try {
+    const fs::path processorDir = parallel::processorDirectory(caseDir, world.rank());
+    if (!fs::is_directory(processorDir))
+      throw InputError(fmt::format("{}: no {} for rank {} of {}: decompose the case first "
+                                   "(decomposePar, with numberOfSubdomains {})",
+                                   caseDir.string(), processorDir.filename().string(), world.rank(),
+                                   world.size(), world.size()));
+    in = readCase(caseDir, processorDir);
+    const auto boxes = in->start.subdomainBoxes.size();
+    if (in->start.subdomain != world.rank() || boxes != static_cast<std::size_t>(world.size()))
+      throw InputError(fmt::format(
+          "{}: holds subdomain {} of {}, but this is rank {} of mpirun -np {}: decompose for {} "
+          "(decomposePar -force) or run mpirun -np {}",
+          (processorDir / in->startName / "particles.vtp").string(), in->start.subdomain, boxes,
+          world.rank(), world.size(), world.size(), boxes));
+    refuseWhatIsNotParallelYet(*in, caseDir);
+    in->control.runTimeModifiable = false;  // every rank must run the same settings
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  if (const auto e = firstError(world, error)) {
+    if (world.rank() == 0) throw InputError(*e);
+    return exitCode::badInput;
+  }
+  // Every rank starts from the same time.
+  const double earliest = world.min(in->startTime.value), latest = world.max(in->startTime.value);
+  if (earliest != latest) {
+    if (world.rank() == 0)
+      throw InputError(fmt::format("{}: the processor directories start from different times ({} "
+                                   "to {}): the latest time is not in all of them; set startFrom "
+                                   "(system/controlDict) or decompose again",
+                                   caseDir.string(), earliest, latest));
+    return exitCode::badInput;
+  }
+  if (in->finished) {
+    log::info("The latest time {} is at or after endTime {}: nothing to do\nEnd", in->startName,
+              in->control.endTime);
+    return exitCode::ok;
+  }
+  log::info("runTimeModifiable is off under -parallel: controlDict is read once");
+  try {
+    if (in->start.dimension == 2) return ParallelRun<2>(std::move(*in), world).run();
+    return ParallelRun<3>(std::move(*in), world).run();
+  } catch (const std::exception& e) {
+    // Found by one rank while the others go on: they would wait for it for ever.
+    fmt::print(stderr, "sphFoam: error: {} (rank {})\n", e.what(), world.rank());
+    std::fflush(stderr);
+    world.abort(exitCode::badInput);
+  }
+  return exitCode::badInput;
+}
+
+}  // namespace sph

@@ -1,0 +1,171 @@
+// sphFoam -parallel (doc/parallel.md section 2.4): a decomposed case run with mpirun on 1 to 4
+// ranks (more ranks than cores: --oversubscribe), joined by reconstructPar, is the serial run
+// byte for byte at every written time: the wet bed with its moving gate and a 3D block; so is a
+// restart, in parallel and from a reconstructed time on another number of ranks. What it does
+// not run yet, and a decomposition that does not fit mpirun's ranks, are one line and no file
+// changed.
+#include <map>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "caseRunner.h"
+
+namespace sph::test {
+
+namespace {
+
+// The wet bed to 0.05 s, written every 0.01 s, without function objects (not run in parallel
+// yet): about 700 steps.
+Case wetBed(const std::string& name) {
+  Case c("wetDamBreak", name);
+  c.runUntil(0.05, 0.01);
+  c.set("system/controlDict", "functions", "{}");
+  return c;
+}
+
+void decompose(const Case& c, const std::array<int, 3>& n, const std::string& options = "") {
+  writeText(c.dir() / "system" / "decomposeParDict",
+            fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n",
+                        n[0] * n[1] * n[2], n[0], n[1], n[2]));
+  const RunResult r = c.run("decomposePar", 1, "-force " + options);
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+}
+
+// mpirun -np ranks sphFoam -parallel on c, one thread a rank; -q: without mpirun's own lines
+// about a rank's non-zero exit, only the solver's.
+RunResult runParallel(const Case& c, int ranks) {
+  return runShell(fmt::format("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} "
+                              "-q --oversubscribe -np {} -x OMP_NUM_THREADS=1 {} -parallel -case {}",
+                              SPH_MPIEXEC, ranks, applicationPath("sphFoam").string(),
+                              c.dir().string()),
+                  c.dir() / "log.sphFoam.parallel", c.dir() / "err.sphFoam.parallel");
+}
+
+// Every time directory of serial after `from`, particles and clock, in joined (reconstructed);
+// compared as bytes, reported without them (a file is a megabyte).
+void expectSameTimes(const Case& serial, const Case& joined, double from, const std::string& what) {
+  int compared = 0;
+  for (const auto& t : serial.times()) {
+    if (t.value <= from + 1e-12) continue;
+    ++compared;
+    EXPECT_TRUE(readText(joined.dir() / t.name / "particles.vtp") == readText(serial.dir() / t.name / "particles.vtp"))
+        << what << ": particles.vtp of " << t.name << " differs from the serial run's";
+    EXPECT_TRUE(readText(joined.dir() / t.name / "uniform" / "time") == readText(serial.dir() / t.name / "uniform" / "time"))
+        << what << ": uniform/time of " << t.name;
+  }
+  EXPECT_GT(compared, 0) << what;
+}
+
+// Every file under dir with its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().filename().string().rfind("log.", 0) != 0 &&
+        entry.path().filename().string().rfind("err.", 0) != 0)
+      files[fs::relative(entry.path(), dir).string()] = readText(entry.path());
+  return files;
+}
+
+}  // namespace
+
+TEST(Parallel, WetBedEqualsTheSerialRunBitForBitOnOneToFourRanks) {
+  Case serial = wetBed("parallel_wetBed_serial");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case start(serial, "parallel_wetBed_start");  // 0/ only
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  for (const std::array<int, 3> n : {std::array{1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {2, 1, 2}, {4, 1, 1}}) {
+    const int ranks = n[0] * n[1] * n[2];
+    const std::string what = fmt::format("{} ranks ({} x {} x {})", ranks, n[0], n[1], n[2]);
+    Case c(start, fmt::format("parallel_wetBed_{}x{}x{}", n[0], n[1], n[2]));
+    decompose(c, n);
+    const RunResult r = runParallel(c, ranks);
+    ASSERT_EQ(r.exitCode, 0) << what << ": " << r.errors;
+    EXPECT_NE(r.output.find(fmt::format("Parallel: {} ranks, 4535 particles", ranks)), std::string::npos) << r.output;
+    // Only rank 0 prints: one banner.
+    EXPECT_EQ(r.output.find("Application : sphFoam", r.output.find("Application : sphFoam") + 1),
+              std::string::npos) << what;
+    ASSERT_EQ(c.run("reconstructPar").exitCode, 0) << what;
+    expectSameTimes(serial, c, 0.0, what);
+  }
+}
+
+TEST(Parallel, BlockIn3DEqualsTheSerialRunBitForBit) {
+  Case serial("", "stillWater3D", "parallel_block3D_serial");
+  serial.runUntil(0.04, 0.02);
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case start(serial, "parallel_block3D_start");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  for (const std::array<int, 3> n : {std::array{2, 2, 1}, {1, 1, 3}}) {
+    const int ranks = n[0] * n[1] * n[2];
+    const std::string what = fmt::format("{} ranks ({} x {} x {})", ranks, n[0], n[1], n[2]);
+    Case c(start, fmt::format("parallel_block3D_{}x{}x{}", n[0], n[1], n[2]));
+    decompose(c, n);
+    const RunResult r = runParallel(c, ranks);
+    ASSERT_EQ(r.exitCode, 0) << what << ": " << r.errors;
+    ASSERT_EQ(c.run("reconstructPar").exitCode, 0) << what;
+    expectSameTimes(serial, c, 0.0, what);
+  }
+}
+
+// A parallel run stopped at 0.03 s and started again goes on as the serial run; so does one
+// reconstructed at 0.03 s and decomposed again for another number of ranks.
+TEST(Parallel, RestartsEqualTheSerialRunOnTheSameOrAnotherNumberOfRanks) {
+  Case serial = wetBed("parallel_restart_serial");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case start(serial, "parallel_restart_start");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+
+  Case c(start, "parallel_restart");
+  c.set("system/controlDict", "endTime", "0.03");
+  decompose(c, {2, 1, 1});
+  ASSERT_EQ(runParallel(c, 2).exitCode, 0);
+  c.set("system/controlDict", "endTime", "0.05");
+  const RunResult again = runParallel(c, 2);
+  ASSERT_EQ(again.exitCode, 0) << again.errors;
+  EXPECT_NE(again.output.find("Starting time loop at t = 0.03"), std::string::npos) << again.output;
+  ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
+  expectSameTimes(serial, c, 0.0, "2 ranks, restarted at 0.03 s");
+
+  Case other(start, "parallel_restart_otherRanks");
+  other.set("system/controlDict", "endTime", "0.03");
+  decompose(other, {3, 1, 1});
+  ASSERT_EQ(runParallel(other, 3).exitCode, 0);
+  ASSERT_EQ(other.run("reconstructPar", 1, "-latestTime").exitCode, 0);
+  other.set("system/controlDict", "endTime", "0.05");
+  decompose(other, {2, 1, 2}, "-latestTime");
+  const RunResult four = runParallel(other, 4);
+  ASSERT_EQ(four.exitCode, 0) << four.errors;
+  ASSERT_EQ(other.run("reconstructPar").exitCode, 0);
+  expectSameTimes(serial, other, 0.03, "3 ranks to 0.03 s, then 4 from the reconstructed time");
+}
+
+// Refusals: one line on stderr naming the file or the entry, exit code 1, no file changed.
+TEST(Parallel, BadInputIsOneLineAndChangesNoFile) {
+  Case c = wetBed("parallel_badInput");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  const auto refused = [&](int ranks, const std::vector<std::string>& words) {
+    const auto before = snapshot(c.dir());
+    const RunResult r = runParallel(c, ranks);
+    EXPECT_NE(r.exitCode, 0) << ranks << " ranks";
+    EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
+    for (const std::string& w : words)
+      EXPECT_NE(r.errors.find(w), std::string::npos) << "'" << w << "' missing from: " << r.errors;
+    EXPECT_TRUE(snapshot(c.dir()) == before) << "a refused run changed a file";
+  };
+  refused(2, {"no processor0 for rank 0 of 2", "decomposePar"});
+  decompose(c, {2, 1, 1});
+  refused(3, {"holds subdomain 0 of 2, but this is rank 0 of mpirun -np 3"});
+  c.set("system/sphSchemes", "boundary", "{model: mDBC}");
+  refused(2, {"sphSchemes: boundary.model: mDBC: not run in parallel yet"});
+  c.set("system/sphSchemes", "boundary", "{model: dynamic}");
+  c.set("system/controlDict", "functions", "{energy: {type: probes, probeLocations: [[0.3, 0, 0.1]]}}");
+  refused(2, {"controlDict: functions", "not run in parallel yet"});
+  c.set("system/controlDict", "functions", "{}");
+  // A processor directory whose latest time the other lacks.
+  fs::create_directories(c.dir() / "processor1" / "0.01");
+  fs::copy(c.dir() / "processor1" / "0" / "particles.vtp", c.dir() / "processor1" / "0.01");
+  refused(2, {"start from different times (0 to 0.01)"});
+}
+
+}  // namespace sph::test

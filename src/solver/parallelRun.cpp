@@ -1,6 +1,10 @@
 #include "solver/parallelRun.h"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -217,6 +221,12 @@ class ParallelRun {
               world_.size());
     log::info("Wall time {:.3f} s, {:.4g} particle-steps per second", wall,
               wall > 0 ? particleSteps / wall : 0.0);
+    const long steps = runTime.timeIndex() - firstStep;
+    const double halo = world_.sum(static_cast<std::int64_t>(haloReceived_));
+    log::info("Halo: {:.4g} particles a step over all ranks ({:.3g} per particle owned), in {} "
+              "messages a step; as many again migrating",
+              steps > 0 ? halo / steps : 0.0, steps > 0 && particles > 0 ? halo / steps / particles : 0.0,
+              world_.size() * (world_.size() - 1));
     runTime_ = nullptr;
     return exitCode;
   }
@@ -229,6 +239,7 @@ class ParallelRun {
     for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(own_, lists[b]);
     ParticleSet<Dim> local = own_;
     for (const auto& message : world_.exchange(to)) append(local, message, withGhosts_);
+    haloReceived_ += static_cast<double>(local.size() - own_.size());
     std::vector<std::uint8_t> counted(local.size(), 0);
     std::fill(counted.begin(), counted.begin() + static_cast<long>(own_.size()), 1);
     sim_.emplace(setup(), std::move(local), time_, stepIndex_);
@@ -327,6 +338,7 @@ class ParallelRun {
   double boundaryWork_;
   double initialEnergy_ = 0.0;
   std::string broken_;  // what the last step broke on this rank ("" if sound)
+  double haloReceived_ = 0.0;  // halo particles received by this rank, all steps
   TimeWriter writer_;
   io::ParticleFileData metadata_;  // the field data; particle arrays refilled at writes
   RunTime* runTime_ = nullptr;     // while run() runs
@@ -377,6 +389,15 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
     return exitCode::ok;
   }
   log::info("runTimeModifiable is off under -parallel: controlDict is read once");
+  // Ranks on one machine share its cores: without OMP_NUM_THREADS each takes its share (more
+  // threads than cores spin against each other, tens of times slower).
+  if (std::getenv("OMP_NUM_THREADS") == nullptr) {
+    const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    const int ranksHere = local && std::atoi(local) > 0 ? std::atoi(local) : world.size();
+    omp_set_num_threads(std::max(1, omp_get_num_procs() / ranksHere));
+    log::info("Threads: {} a rank ({} cores, {} ranks on this machine; OMP_NUM_THREADS sets it)",
+              omp_get_max_threads(), omp_get_num_procs(), ranksHere);
+  }
   try {
     if (in->start.dimension == 2) return ParallelRun<2>(std::move(*in), world).run();
     return ParallelRun<3>(std::move(*in), world).run();

@@ -5,7 +5,9 @@
 # log's last 5 lines on stderr; an application not found (127), an unknown option and no
 # application are one line; sourced with sphFoam neither on PATH nor built (SPHFOAM_DIR, or
 # the root above the sourcing script) it is one line and exit 1, not the script's next
-# commands; cleanCase removes every time directory, logs and outputs (preProcess's
+# commands; runParallel runs APP -parallel under mpirun with numberOfSubdomains ranks to
+# log.APP, and refuses a case without decomposeParDict; cleanCase removes every time directory,
+# the processor directories, logs and outputs (preProcess's
 # constant/geometry/*.vtp, and the directory once empty) and keeps system/, constant/ (the .stl)
 # and the rest (a file named 0.1 too), refuses a non-case; -help. Run under sh (dash) and bash.
 #   sh tests/scripts/RunFunctionsTest.sh SOURCE_DIR BINARY_DIR
@@ -127,11 +129,31 @@ cleanCase -help'
     assertRc 1; assertOut ""
     assertErr "RunFunctions: error: sphFoam is not on PATH nor built in $work/bare/build/bin: source <sphFoam>/etc/bashrc, or build it (bin/sphFoamInstall)"
 
+    section "$shell: runParallel: APP -parallel under mpirun, numberOfSubdomains ranks, to log.APP"
+    printf '#!/bin/sh\necho "mpirun $*"\n' > "$root/build/bin/mpirun"
+    chmod +x "$root/build/bin/mpirun"
+    printf 'numberOfSubdomains: 3   # ranks\nmethod: simple\n' > "$c/system/decomposeParDict"
+    over=; [ 3 -le "$(nproc)" ] || over=" --oversubscribe"
+    allrun 'runParallel okApp -x
+echo after'
+    rm -f "$c"/log.*
+    runCmd env PATH=$basePath SPHFOAM_DIR="$root" $shell "$c/Allrun"
+    assertRc 0; assertErr ""
+    assertOut "Running okApp in parallel on $c
+after"
+    assertFileText "$c/log.okApp" "mpirun -q -np 3$over $root/build/bin/okApp -parallel -x"
+    rm -f "$c/system/decomposeParDict"
+    runCmd env PATH=$basePath SPHFOAM_DIR="$root" $shell "$c/Allrun"
+    assertRc 1; assertOut ""
+    assertErr "runParallel: error: no system/decomposeParDict in $c: it says how many ranks (doc/parallel.md)"
+    rm -f "$root/build/bin/mpirun" "$c"/log.*
+
     section "$shell: cleanCase"
     # makeRun: what a run leaves in the case.
     makeRun() {
         mkdir -p "$1/system" "$1/constant/geometry" "$1/0" "$1/0.05" "$1/1e-3" "$1/0.1.tmp" \
-            "$1/0.2.failed" "$1/postProcessing/probes/0" "$1/notes" "$1/mine.old"
+            "$1/0.2.failed" "$1/postProcessing/probes/0" "$1/notes" "$1/mine.old" "$1/processor0/0" \
+            "$1/processor12/0.05"
         touch "$1/system/controlDict" "$1/constant/fluidProperties" "$1/constant/geometry/a.stl" \
             "$1/0/particles.vtp" "$1/0.05/particles.vtp" "$1/log.sphFoam" "$1/log.preProcess" \
             "$1/particles.pvd" "$1/particles.pvd.tmp" "$1/README.md" "$1/notes/n" \
@@ -141,6 +163,7 @@ cleanCase -help'
         assertExists "$1/system/controlDict" "$1/constant/fluidProperties" \
             "$1/constant/geometry/a.stl" "$1/README.md" "$1/notes/n" "$1/mine.old" "$1/Allrun"
         assertMissing "$1/0" "$1/0.05" "$1/1e-3" "$1/0.1.tmp" "$1/0.2.failed" "$1/postProcessing" \
+            "$1/processor0" "$1/processor12" \
             "$1/log.sphFoam" "$1/log.preProcess" "$1/particles.pvd" "$1/particles.pvd.tmp" \
             "$1/constant/geometry/a.vtp" "$1/constant/geometry/b.vtp.tmp"
     }

@@ -1,7 +1,8 @@
 // sphFoam -parallel (doc/parallel.md section 2.4): a decomposed case run with mpirun on 1 to 4
 // ranks (more ranks than cores: --oversubscribe), joined by reconstructPar, is the serial run
 // byte for byte at every written time: the wet bed with its moving gate and a 3D block; so is a
-// restart, in parallel and from a reconstructed time on another number of ranks. What it does
+// restart, in parallel and from a reconstructed time on another number of ranks; SIGTERM stops
+// every rank at the same step. What it does
 // not run yet, and a decomposition that does not fit mpirun's ranks, are one line and no file
 // changed.
 #include <map>
@@ -138,6 +139,31 @@ TEST(Parallel, RestartsEqualTheSerialRunOnTheSameOrAnotherNumberOfRanks) {
   ASSERT_EQ(four.exitCode, 0) << four.errors;
   ASSERT_EQ(other.run("reconstructPar").exitCode, 0);
   expectSameTimes(serial, other, 0.03, "3 ranks to 0.03 s, then 4 from the reconstructed time");
+}
+
+// SIGTERM to mpirun (which passes it to the ranks) stops every rank at the same step, each
+// writing that time, which reconstructPar joins.
+TEST(Parallel, SigtermStopsEveryRankAtTheSameStep) {
+  Case c = wetBed("parallel_sigterm");
+  c.set("system/controlDict", "endTime", "1.5");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  decompose(c, {2, 1, 1});
+  const std::string command = fmt::format(
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} -q --oversubscribe -np 2 -x "
+      "OMP_NUM_THREADS=1 {} -parallel -case {} > {} 2>&1 & pid=$!; sleep 3; kill -TERM $pid; wait $pid",
+      SPH_MPIEXEC, applicationPath("sphFoam").string(), c.dir().string(),
+      (c.dir() / "log.sigterm").string());
+  std::system(command.c_str());
+  const std::string log = readText(c.dir() / "log.sigterm");
+  ASSERT_NE(log.find("Stopped by signal 15"), std::string::npos) << log;
+  const auto times0 = io::listTimeDirectories(c.dir() / "processor0");
+  const auto times1 = io::listTimeDirectories(c.dir() / "processor1");
+  ASSERT_FALSE(times0.empty());
+  EXPECT_EQ(times0.back().name, times1.back().name);
+  EXPECT_GT(times0.back().value, 0.0);
+  EXPECT_LT(times0.back().value, 1.5);
+  EXPECT_EQ(c.run("reconstructPar", 1, "-latestTime").exitCode, 0);
+  EXPECT_TRUE(fs::exists(c.dir() / times0.back().name / "particles.vtp"));
 }
 
 // Refusals: one line on stderr naming the file or the entry, exit code 1, no file changed.

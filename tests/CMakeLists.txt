@@ -121,6 +121,10 @@ if(SPHFOAM_MPI)
   sph_case_test(parallelTest parallelTest.cpp)
   target_compile_definitions(parallelTest PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(parallelTest decomposePar reconstructPar)
+  # damBreak3D shortened (label "parallel": a couple of minutes, in bin/sphFoamTest's default run).
+  sph_case_test(parallelDamBreak3DTest parallelDamBreak3DTest.cpp LABEL parallel)
+  target_compile_definitions(parallelDamBreak3DTest PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(parallelDamBreak3DTest decomposePar reconstructPar)
 endif()
 # decomposePar and reconstructPar: round trips byte for byte, bad input (doc/parallel.md).
 sph_case_test(decomposeTest decomposeTest.cpp)

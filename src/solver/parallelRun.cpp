@@ -165,6 +165,12 @@ class ParallelRun {
     // Every pass over neighbours within a step reaches a support plus the skin further.
     const int passes = Simulation<Dim>::Integrator::evaluationsPerStep + (in_.models.shepard ? 1 : 0);
     haloRadius_ = passes * (2.0 * h_ + start.neighbourList().skin());
+    margin_ = start.neighbourList().skin();
+    std::int64_t maxId = 0;
+    for (std::int64_t id : own_.id) maxId = std::max(maxId, id);
+    const auto ids = static_cast<std::size_t>(world_.max(static_cast<double>(maxId))) + 1;
+    indexOfId_.assign(ids, 0);
+    anchor_.assign(ids, Vec<Dim>::Zero());
     withGhosts_ = world_.max(own_.ghostOffset.empty() ? 0.0 : 1.0) > 0.0;
     moving_ = world_.sum(static_cast<std::int64_t>(own_.count(Kind::movingBoundary))) > 0;
     gravity_ = fromXyz<Dim>(in_.fluid.g);
@@ -190,7 +196,7 @@ class ParallelRun {
     double particleSteps = 0.0;
     int exitCode = exitCode::ok;
     while (runTime.loop()) {
-      const std::int64_t now = world_.sum(static_cast<std::int64_t>(own_.size()));
+      const std::int64_t now = world_.sum(static_cast<std::int64_t>(ownCount()));
       if (!runTime.advance(*this)) {
         log::info("sphFoam: numerical breakdown at t = {}: the stable time step collapsed below {:.4g} s",
                   runTime.value(), runTime.deltaTFloor());
@@ -217,33 +223,26 @@ class ParallelRun {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     log::info("\nEnd of run: t = {:.12g}, {} steps, {} particles, {} ranks", runTime.value(),
-              runTime.timeIndex() - firstStep, world_.sum(static_cast<std::int64_t>(own_.size())),
+              runTime.timeIndex() - firstStep, world_.sum(static_cast<std::int64_t>(ownCount())),
               world_.size());
     log::info("Wall time {:.3f} s, {:.4g} particle-steps per second", wall,
               wall > 0 ? particleSteps / wall : 0.0);
     const long steps = runTime.timeIndex() - firstStep;
     const double halo = world_.sum(static_cast<std::int64_t>(haloReceived_));
     log::info("Halo: {:.4g} particles a step over all ranks ({:.3g} per particle owned), in {} "
-              "messages a step; as many again migrating",
+              "messages a step; {} repartitions (migration and new halos, twice the messages)",
               steps > 0 ? halo / steps : 0.0, steps > 0 && particles > 0 ? halo / steps / particles : 0.0,
-              world_.size() * (world_.size() - 1));
+              world_.size() * (world_.size() - 1), partitions_);
     runTime_ = nullptr;
     return exitCode;
   }
 
-  // One step for RunTime::advance: the halo from the other ranks, the rates of this rank's
-  // particles and the stable step over all ranks' own particles.
+  // One step for RunTime::advance: the halo's states of now from the other ranks (after a
+  // repartition where particles have moved far enough), then the rates of this rank's particles
+  // and the stable step over all ranks' own particles.
   TimeStepLimits evaluate() {
-    const auto lists = boxes_.haloFor(world_.rank(), positionsXyz(own_), haloRadius_);
-    std::vector<std::vector<std::byte>> to(boxes_.size());
-    for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(own_, lists[b]);
-    ParticleSet<Dim> local = own_;
-    for (const auto& message : world_.exchange(to)) append(local, message, withGhosts_);
-    haloReceived_ += static_cast<double>(local.size() - own_.size());
-    std::vector<std::uint8_t> counted(local.size(), 0);
-    std::fill(counted.begin(), counted.begin() + static_cast<long>(own_.size()), 1);
-    sim_.emplace(setup(), std::move(local), time_, stepIndex_);
-    sim_->countOnly(std::move(counted));
+    if (!sim_ || repartitionDue_) repartition();
+    else refreshHalo();
     TimeStepLimits limits = sim_->evaluate();
     limits.force = world_.min(limits.force);
     limits.acoustic = world_.min(limits.acoustic);
@@ -251,26 +250,94 @@ class ParallelRun {
     return limits;
   }
 
-  // The step; then each particle goes to the rank whose box owns it.
   void advance(double dt, double end) {
     sim_->advance(dt, end);
     broken_ = sim_->breakdown();
     if (moving_) boundaryWork_ += dt * world_.sum(sim_->lastBoundaryPower());
     time_ = end;
     ++stepIndex_;
+    // The halo stays valid while no particle has moved half the margin since the partition.
     const ParticleSet<Dim>& p = sim_->particles();
-    std::vector<std::vector<std::size_t>> leaving(boxes_.size());
+    double moved2 = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (sim_->counts(i)) leaving[static_cast<std::size_t>(boxes_.owner(toXyz<Dim>(p.position[i])))].push_back(i);
-    std::vector<std::vector<std::byte>> to(boxes_.size());
-    for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(p, leaving[b]);
-    own_ = ParticleSet<Dim>{};
-    for (const auto& message : world_.exchange(to)) append(own_, message, withGhosts_);
-    sim_.reset();
+      if (sim_->counts(i))
+        moved2 = std::max(moved2, (p.position[i] - anchor_[static_cast<std::size_t>(p.id[i])]).squaredNorm());
+    repartitionDue_ = world_.max(moved2) > 0.25 * margin_ * margin_;
   }
 
  private:
-  SimulationSetup<Dim> setup() const { return setup_; }  // a copy for each step's Simulation
+  SimulationSetup<Dim> setup() const { return setup_; }  // a copy for each local Simulation
+
+  // This rank's own particles as they are now (the local set's counted ones).
+  void collectOwn() {
+    if (!sim_) return;
+    const ParticleSet<Dim>& p = sim_->particles();
+    std::vector<std::uint32_t> mine;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (sim_->counts(i)) mine.push_back(static_cast<std::uint32_t>(i));
+    own_ = p;
+    own_.reorder(mine);
+  }
+
+  // Each particle to the rank whose box owns it; then the halo each rank needs, selected with
+  // the margin, and a new local set.
+  void repartition() {
+    collectOwn();
+    std::vector<std::vector<std::size_t>> leaving(boxes_.size());
+    for (std::size_t i = 0; i < own_.size(); ++i)
+      leaving[static_cast<std::size_t>(boxes_.owner(toXyz<Dim>(own_.position[i])))].push_back(i);
+    std::vector<std::vector<std::byte>> to(boxes_.size());
+    for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(own_, leaving[b]);
+    ParticleSet<Dim> arrived;
+    for (const auto& message : world_.exchange(to)) append(arrived, message, withGhosts_);
+    own_ = std::move(arrived);
+
+    const auto lists = boxes_.haloFor(world_.rank(), positionsXyz(own_), haloRadius_ + margin_);
+    sendIds_.assign(boxes_.size(), {});
+    for (std::size_t b = 0; b < boxes_.size(); ++b) {
+      to[b] = pack(own_, lists[b]);
+      for (std::size_t i : lists[b]) sendIds_[b].push_back(own_.id[i]);
+    }
+    ParticleSet<Dim> local = own_;
+    for (const auto& message : world_.exchange(to)) append(local, message, withGhosts_);
+    haloReceived_ += static_cast<double>(local.size() - own_.size());
+    ++partitions_;
+    std::vector<std::uint8_t> counted(local.size(), 0);
+    std::fill(counted.begin(), counted.begin() + static_cast<long>(own_.size()), 1);
+    for (std::size_t i = 0; i < own_.size(); ++i)
+      anchor_[static_cast<std::size_t>(own_.id[i])] = own_.position[i];
+    sim_.emplace(setup(), std::move(local), time_, stepIndex_);
+    sim_->countOnly(std::move(counted));
+    repartitionDue_ = false;
+  }
+
+  // The halo's states of now, from their owners (the same particles since the partition).
+  void refreshHalo() {
+    const ParticleSet<Dim>& p = sim_->particles();
+    for (std::size_t i = 0; i < p.size(); ++i) indexOfId_[static_cast<std::size_t>(p.id[i])] = static_cast<std::uint32_t>(i);
+    std::vector<std::vector<std::byte>> to(boxes_.size());
+    std::vector<std::size_t> indices;
+    for (std::size_t b = 0; b < boxes_.size(); ++b) {
+      indices.clear();
+      for (std::int64_t id : sendIds_[b]) indices.push_back(indexOfId_[static_cast<std::size_t>(id)]);
+      to[b] = pack(p, indices);
+    }
+    for (const auto& message : world_.exchange(to)) {
+      ParticleSet<Dim> states;
+      append(states, message, withGhosts_);
+      for (std::size_t k = 0; k < states.size(); ++k)
+        sim_->overwriteState(indexOfId_[static_cast<std::size_t>(states.id[k])], states.position[k],
+                             states.referencePosition[k], states.velocity[k], states.density[k]);
+    }
+    haloReceived_ += static_cast<double>(p.size()) - static_cast<double>(ownCount());
+  }
+
+  std::size_t ownCount() const {
+    if (!sim_) return own_.size();
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < sim_->particles().size(); ++i) n += sim_->counts(i);
+    return n;
+  }
 
   FluidEnergy energy() const {
     const FluidEnergySums sums = fluidEnergySums(own_, eos_, gravity_);
@@ -280,6 +347,7 @@ class ParallelRun {
 
   // This rank's particles as processor<rank>/<time>/, with the boxes of all.
   void write() {
+    collectOwn();
     io::fillParticleData(own_, [&](double rho) { return eos_.pressure(rho); }, metadata_);
     if (moving_ && metadata_.referencePosition.empty()) {  // as the serial run writes them
       const auto order = own_.idOrder();
@@ -326,8 +394,8 @@ class ParallelRun {
   const parallel::Communicator& world_;
   parallel::SubdomainBoxes boxes_;
   SimulationSetup<Dim> setup_;
-  ParticleSet<Dim> own_;  // this rank's particles
-  std::optional<Simulation<Dim>> sim_;  // own_ and the halo, for one step
+  ParticleSet<Dim> own_;  // this rank's particles (as of the last collectOwn)
+  std::optional<Simulation<Dim>> sim_;  // own particles and the halo, from one partition to the next
   Tait eos_{1000.0, 7.0, 1.0};
   double h_ = 0.0, haloRadius_ = 0.0;
   RestStep rest_;
@@ -339,6 +407,12 @@ class ParallelRun {
   double initialEnergy_ = 0.0;
   std::string broken_;  // what the last step broke on this rank ("" if sound)
   double haloReceived_ = 0.0;  // halo particles received by this rank, all steps
+  long partitions_ = 0;        // repartitions (migration and new halos) of this run
+  double margin_ = 0.0;        // halo depth beyond the step's reach: how far particles may move
+  bool repartitionDue_ = true;
+  std::vector<std::vector<std::int64_t>> sendIds_;  // per rank: the ids of its halo from here
+  std::vector<std::uint32_t> indexOfId_;            // id -> index in the local set
+  std::vector<Vec<Dim>> anchor_;                    // id -> position at the last partition
   TimeWriter writer_;
   io::ParticleFileData metadata_;  // the field data; particle arrays refilled at writes
   RunTime* runTime_ = nullptr;     // while run() runs

@@ -359,6 +359,14 @@ class Simulation {
   // speeds and the boundary power. Before the first evaluate().
   void countOnly(std::vector<std::uint8_t> counted) { counted_ = std::move(counted); }
   bool counts(std::size_t i) const { return counted_.empty() || counted_[i] != 0; }
+  // A halo particle's state of now, from the rank that owns it (between steps).
+  void overwriteState(std::size_t i, const Vec<Dim>& x, const Vec<Dim>& reference, const Vec<Dim>& v,
+                      double rho) {
+    particles_.position[i] = x;
+    particles_.referencePosition[i] = reference;
+    particles_.velocity[i] = v;
+    particles_.density[i] = rho;
+  }
 
  private:
   struct SavedState {

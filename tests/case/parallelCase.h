@@ -1,0 +1,46 @@
+#pragma once
+// Helpers of the tests of sphFoam -parallel (doc/parallel.md section 2.4): decompose a case, run
+// it under mpirun, compare its reconstructed times with a serial run's.
+#include <array>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "caseRunner.h"
+
+namespace sph::test {
+
+inline void decompose(const Case& c, const std::array<int, 3>& n, const std::string& options = "") {
+  writeText(c.dir() / "system" / "decomposeParDict",
+            fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n",
+                        n[0] * n[1] * n[2], n[0], n[1], n[2]));
+  const RunResult r = c.run("decomposePar", 1, "-force " + options);
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+}
+
+// mpirun -np ranks sphFoam -parallel on c, one thread a rank; -q: without mpirun's own lines
+// about a rank's non-zero exit, only the solver's.
+inline RunResult runParallel(const Case& c, int ranks) {
+  return runShell(fmt::format("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} "
+                              "-q --oversubscribe -np {} -x OMP_NUM_THREADS=1 {} -parallel -case {}",
+                              SPH_MPIEXEC, ranks, applicationPath("sphFoam").string(),
+                              c.dir().string()),
+                  c.dir() / "log.sphFoam.parallel", c.dir() / "err.sphFoam.parallel");
+}
+
+// Every time directory of serial after `from`, particles and clock, in joined (reconstructed);
+// compared as bytes, reported without them (a file is a megabyte).
+inline void expectSameTimes(const Case& serial, const Case& joined, double from, const std::string& what) {
+  int compared = 0;
+  for (const auto& t : serial.times()) {
+    if (t.value <= from + 1e-12) continue;
+    ++compared;
+    EXPECT_TRUE(readText(joined.dir() / t.name / "particles.vtp") == readText(serial.dir() / t.name / "particles.vtp"))
+        << what << ": particles.vtp of " << t.name << " differs from the serial run's";
+    EXPECT_TRUE(readText(joined.dir() / t.name / "uniform" / "time") == readText(serial.dir() / t.name / "uniform" / "time"))
+        << what << ": uniform/time of " << t.name;
+  }
+  EXPECT_GT(compared, 0) << what;
+}
+
+}  // namespace sph::test

@@ -1,0 +1,33 @@
+// sphFoam -parallel on the 3D dam break against the obstacle (label "parallel"; about two
+// minutes): the tutorial at dx = 0.04 m (41,548 particles) to 0.1 s without its probes, on 2 and
+// 4 ranks, reconstructed, is the serial run byte for byte (doc/parallel.md section 2.4).
+#include <string>
+
+#include <fmt/format.h>
+
+#include "caseRunner.h"
+#include "parallelCase.h"
+
+namespace sph::test {
+
+TEST(ParallelDamBreak3D, EqualsTheSerialRunBitForBitOnTwoAndFourRanks) {
+  Case serial("damBreak3D", "parallel_damBreak3D_serial");
+  serial.set("system/preProcessDict", "dx", "0.04");
+  serial.runUntil(0.1, 0.05);
+  serial.set("system/controlDict", "functions", "{}");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case start(serial, "parallel_damBreak3D_start");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  for (const std::array<int, 3> n : {std::array{2, 1, 1}, {2, 2, 1}}) {
+    const int ranks = n[0] * n[1] * n[2];
+    const std::string what = fmt::format("{} ranks ({} x {} x {})", ranks, n[0], n[1], n[2]);
+    Case c(start, fmt::format("parallel_damBreak3D_{}x{}x{}", n[0], n[1], n[2]));
+    decompose(c, n);
+    const RunResult r = runParallel(c, ranks);
+    ASSERT_EQ(r.exitCode, 0) << what << ": " << r.errors;
+    ASSERT_EQ(c.run("reconstructPar").exitCode, 0) << what;
+    expectSameTimes(serial, c, 0.0, what);
+  }
+}
+
+}  // namespace sph::test

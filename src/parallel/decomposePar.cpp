@@ -65,8 +65,13 @@ void decomposePar(const fs::path& caseDir, const DecomposeOptions& options) {
       throw InputError(fmt::format("{}: holds subdomain {} of a decomposed case, not a whole case",
                                    (timeDir / "particles.vtp").string(), data.subdomain));
     const DecomposeSettings settings = readDecomposeParDict(caseDir, data.dimension);
+    std::vector<io::Vec3> balanced;
+    if (settings.balanceFluid)
+      for (std::size_t i = 0; i < data.size(); ++i)
+        if (data.kind[i] == 0) balanced.push_back(data.position[i]);
+    if (balanced.empty()) balanced = data.position;  // no fluid (or balance: particles)
     const SubdomainBoxes boxes =
-        SubdomainBoxes::simple(data.position, settings.n, data.domainMin, data.domainMax);
+        SubdomainBoxes::simple(balanced, settings.n, data.domainMin, data.domainMax);
     std::vector<std::vector<std::size_t>> members(boxes.size());
     for (std::size_t i = 0; i < data.size(); ++i)
       members[static_cast<std::size_t>(boxes.owner(data.position[i]))].push_back(i);
@@ -90,10 +95,20 @@ void decomposePar(const fs::path& caseDir, const DecomposeOptions& options) {
       largest = std::max(largest, part.size());
     }
     std::string counts;
-    for (const auto& m : members) counts += fmt::format(" {}", m.size());
+    std::size_t fluid = 0, largestFluid = 0;
+    for (const auto& m : members) {
+      std::size_t f = 0;
+      for (std::size_t i : m) f += data.kind[i] == 0;
+      counts += fmt::format(" {} ({} fluid)", m.size(), f);
+      fluid += f;
+      largestFluid = std::max(largestFluid, f);
+    }
     const double mean = static_cast<double>(data.size()) / subdomains;
-    log::info("Time {}: {} particles into {} subdomains:{} (largest / mean {:.3f})", t.name,
-              data.size(), subdomains, counts, mean > 0 ? largest / mean : 1.0);
+    const double meanFluid = static_cast<double>(fluid) / subdomains;
+    log::info("Time {}: {} particles into {} subdomains:{}; largest / mean {:.3f}, of the fluid "
+              "{:.3f} (balance: {})",
+              t.name, data.size(), subdomains, counts, mean > 0 ? largest / mean : 1.0,
+              meanFluid > 0 ? largestFluid / meanFluid : 1.0, settings.balanceFluid ? "fluid" : "particles");
   }
   for (int s = 0; s < subdomains; ++s) io::writePvd(processorDirectory(caseDir, s));
 }

@@ -16,7 +16,8 @@ DecomposeSettings readDecomposeParDict(const std::filesystem::path& caseDir, int
   dict.word("method", "simple", {"simple"});
   s.method = DecompositionMethod::simple;
   const Dictionary coeffs = dict.subDict("simpleCoeffs");
-  coeffs.allowOnly({"n"});
+  coeffs.allowOnly({"n", "balance"});
+  s.balanceFluid = coeffs.word("balance", "fluid", {"fluid", "particles"}) == "fluid";
   const std::vector<double> n = coeffs.scalarList("n", {3}, Bounds::closed(1, maxSubdomains));
   for (int a = 0; a < 3; ++a) {
     if (n[a] != std::floor(n[a]))

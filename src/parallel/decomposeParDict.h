@@ -16,6 +16,9 @@ struct DecomposeSettings {
   int subdomains = 1;  // numberOfSubdomains
   DecompositionMethod method = DecompositionMethod::simple;
   std::array<int, 3> n{1, 1, 1};  // simpleCoeffs.n: subdomains along x, y, z
+  // simpleCoeffs.balance: the particles whose counts the boxes equal: the fluid ones (the work
+  // of a step follows the water), or all.
+  bool balanceFluid = true;
 };
 
 // Reads caseDir/system/decomposeParDict for a case of the given dimension (2: the x-z plane,

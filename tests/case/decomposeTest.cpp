@@ -1,7 +1,9 @@
 // decomposePar and reconstructPar (doc/parallel.md section 1): a case split into 1 to 4
 // subdomains and joined again is the same case byte for byte (2D wet bed with its gate, and a
-// 3D block); every subdomain holds exactly the particles its box owns; bad input is one line,
-// a non-zero exit and no file changed.
+// 3D block); every subdomain holds exactly the particles its box owns, as many fluid particles
+// as the others (balance: fluid) or as many particles (balance: particles); bad input is one
+// line, a non-zero exit and no file changed.
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -23,17 +25,20 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   return files;
 }
 
-void writeDecomposeParDict(const Case& c, const std::array<int, 3>& n) {
+void writeDecomposeParDict(const Case& c, const std::array<int, 3>& n,
+                           const std::string& balance = "fluid") {
   writeText(c.dir() / "system" / "decomposeParDict",
-            fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n",
-                        n[0] * n[1] * n[2], n[0], n[1], n[2]));
+            fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n"
+                        "  balance: {}\n",
+                        n[0] * n[1] * n[2], n[0], n[1], n[2], balance));
 }
 
 // Decomposes every time of c into n subdomains, checks that each holds what its box owns, joins
 // them in a copy without the case's own time directories and compares the two byte for byte.
-void expectRoundTripIsBitwise(const Case& c, const std::array<int, 3>& n, const std::string& copyName) {
-  const std::string layout = fmt::format("{} x {} x {}", n[0], n[1], n[2]);
-  writeDecomposeParDict(c, n);
+void expectRoundTripIsBitwise(const Case& c, const std::array<int, 3>& n, const std::string& copyName,
+                              const std::string& balance = "fluid") {
+  const std::string layout = fmt::format("{} x {} x {} (balance: {})", n[0], n[1], n[2], balance);
+  writeDecomposeParDict(c, n, balance);
   const RunResult d = c.run("decomposePar", 1, "-force -time 0:100");
   ASSERT_EQ(d.exitCode, 0) << layout << ": " << d.errors;
   const int subdomains = n[0] * n[1] * n[2];
@@ -49,10 +54,14 @@ void expectRoundTripIsBitwise(const Case& c, const std::array<int, 3>& n, const 
       const parallel::SubdomainBoxes boxes(part.subdomainBoxes);
       for (const auto& x : part.position) ASSERT_EQ(boxes.owner(x), s) << layout << " at " << t.name;
       total += part.size();
-      // Equal counts to within a lattice plane's worth of particles.
-      EXPECT_LT(std::abs(static_cast<double>(part.size()) - static_cast<double>(whole.size()) / subdomains),
-                0.1 * whole.size())
-          << layout << ": subdomain " << s << " holds " << part.size() << " of " << whole.size();
+      // Equal counts (of the fluid, or of all) to within a lattice plane's worth of particles.
+      const auto fluid = [](const io::ParticleFileData& p) {
+        return static_cast<double>(std::count(p.kind.begin(), p.kind.end(), std::uint8_t{0}));
+      };
+      const double counted = balance == "fluid" ? fluid(part) : static_cast<double>(part.size());
+      const double all = balance == "fluid" ? fluid(whole) : static_cast<double>(whole.size());
+      EXPECT_LT(std::abs(counted - all / subdomains), 0.1 * all)
+          << layout << ": subdomain " << s << " holds " << counted << " of " << all;
     }
     EXPECT_EQ(total, whole.size()) << layout << " at " << t.name;
   }
@@ -81,6 +90,7 @@ TEST(DecomposePar, WetBedRoundTripIsBitwiseForOneToFourSubdomains) {
   ASSERT_FALSE(c.particles("0.02").referencePosition.empty());  // the gate moves
   for (const std::array<int, 3> n : {std::array{1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {2, 1, 2}})
     expectRoundTripIsBitwise(c, n, fmt::format("decompose_wetBed_{}x{}", n[0], n[2]));
+  expectRoundTripIsBitwise(c, {3, 1, 1}, "decompose_wetBed_3x1_particles", "particles");
 }
 
 TEST(DecomposePar, BlockRoundTripIsBitwiseIn3D) {
@@ -130,6 +140,8 @@ TEST(DecomposePar, BadInputIsOneLineAndChangesNoFile) {
   writeText(c.dir() / "system" / "decomposeParDict",
             "numberOfSubdomain: 2\nmethod: simple\nsimpleCoeffs:\n  n: [2, 1, 1]\n");
   refused("decomposePar", "", {"numberOfSubdomain", "did you mean 'numberOfSubdomains'"});
+  writeDecomposeParDict(c, {2, 1, 1}, "water");
+  refused("decomposePar", "", {"simpleCoeffs.balance", "water", "fluid", "particles"});
   writeDecomposeParDict(c, {2, 1, 1});
   refused("decomposePar", "-time 5", {"-time '5'", "no time directory"});
 

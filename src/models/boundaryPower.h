@@ -118,11 +118,6 @@ class BoundaryPower {
 
   bool active() const { return function_ != nullptr; }
 
-  double operator()(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
-                    const NeighbourList<Dim>& list, const InteractionCoefficients& coeff) const {
-    return sum(state, kind, list, coeff, nullptr).value();
-  }
-
   // The power as an exact sum over the counted moving particles (all without counted).
   ExactSum sum(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
                const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,

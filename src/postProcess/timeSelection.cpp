@@ -67,6 +67,11 @@ std::vector<io::TimeDirectory> selectTimes(const fs::path& caseDir, const std::o
   for (const auto& t : io::listTimeDirectories(caseDir)) {
     if (fs::exists(caseDir / t.name / "particles.vtp")) all.push_back(t);
   }
+  // A decomposed case run with -parallel has its times in processor<N>/ only.
+  if (all.empty() && fs::is_directory(caseDir / "processor0"))
+    throw InputError(fmt::format("{}: no time directories with particles.vtp, but the case is "
+                                 "decomposed (processor0 ...): run reconstructPar first",
+                                 caseDir.string()));
   return selectTimes(std::move(all), caseDir.string(), range, latestTime);
 }
 

@@ -197,9 +197,11 @@ class ParallelRun {
     int exitCode = exitCode::ok;
     while (runTime.loop()) {
       const std::int64_t now = world_.sum(static_cast<std::int64_t>(ownCount()));
-      if (!runTime.advance(*this)) {
-        log::info("sphFoam: numerical breakdown at t = {}: the stable time step collapsed below {:.4g} s",
-                  runTime.value(), runTime.deltaTFloor());
+      if (!runTime.advance(*this)) {  // the same on every rank: the limits are reduced
+        if (world_.rank() == 0)
+          fmt::print(stderr, "sphFoam: numerical breakdown at t = {}: the stable time step "
+                             "collapsed below {:.4g} s\n",
+                     runTime.value(), runTime.deltaTFloor());
         exitCode = exitCode::breakdown;
         break;
       }

@@ -43,8 +43,6 @@ struct SimulationSetup {
   BoundaryKinematics<Dim> boundaries;
 };
 
-// The setup of a run from its particles (domain, bodies) and the dictionaries read; the motion
-// dictionary may be absent (then moving bodies stay put, with a warning).
 // Which bodies of the file have moving particles (index: body id).
 inline std::vector<bool> movingBodies(const io::ParticleFileData& particles) {
   std::vector<bool> moves(particles.bodyNames.size(), false);
@@ -56,8 +54,10 @@ inline std::vector<bool> movingBodies(const io::ParticleFileData& particles) {
   return moves;
 }
 
-// bodyMoves: which bodies move (movingBodies(particles) unless given: a parallel run's
-// subdomain holds only some of them).
+// The setup of a run from its particles (domain, bodies) and the dictionaries read; the motion
+// dictionary may be absent (then moving bodies stay put, with a warning). bodyMoves: which
+// bodies move (movingBodies(particles) unless given: a parallel run's subdomain holds only some
+// of them).
 template <int Dim>
 SimulationSetup<Dim> makeSimulationSetup(const io::ParticleFileData& particles,
                                          const ModelSettings& models, const FluidProperties& fluid,
@@ -380,6 +380,14 @@ class Simulation {
 
   const std::uint8_t* counted() const { return counted_.empty() ? nullptr : counted_.data(); }
 
+  // counted_ follows the particles when they are reordered (or some dropped).
+  void permuteCounted(const std::vector<std::uint32_t>& order) {
+    if (counted_.empty()) return;
+    std::vector<std::uint8_t> counted(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) counted[k] = counted_[order[k]];
+    counted_.swap(counted);
+  }
+
   bool periodic() const {
     return std::find(setup_.domain.periodic.begin(), setup_.domain.periodic.end(), true) !=
            setup_.domain.periodic.end();
@@ -428,6 +436,7 @@ class Simulation {
     if (keep.size() == n) return;
     outflow_.energy += leaving.value();
     particles_.reorder(keep);
+    permuteCounted(keep);
     const auto select = [&](auto& values) {
       std::remove_reference_t<decltype(values)> kept(keep.size());
       for (std::size_t k = 0; k < keep.size(); ++k) kept[k] = values[keep[k]];
@@ -445,11 +454,7 @@ class Simulation {
   void reorderAndRebuild() {
     const std::vector<std::uint32_t> order = neighbours_.cellOrder(particles_.position, particles_.id);
     particles_.reorder(order);
-    if (!counted_.empty()) {
-      std::vector<std::uint8_t> counted(order.size());
-      for (std::size_t k = 0; k < order.size(); ++k) counted[k] = counted_[order[k]];
-      counted_.swap(counted);
-    }
+    permuteCounted(order);
     neighbours_.build(particles_.position, particles_.id, particles_.kind);
   }
 

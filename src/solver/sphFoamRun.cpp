@@ -1,17 +1,13 @@
 #include "solver/sphFoamRun.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 
 #include <omp.h>
 
@@ -309,13 +305,16 @@ class TimeLoop {
 int sphFoamMain(int argc, char** argv) {
   io::captureVtkErrors();
   // -parallel: MPI first, so that only rank 0 prints (the banner, the log), as OpenFOAM's master.
-  const bool parallelRun = std::any_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "-parallel") == 0; });
+  const bool parallelRun = std::any_of(
+      argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "-parallel") == 0; });
 #ifdef SPHFOAM_MPI
   std::optional<parallel::Communicator> world;
   if (parallelRun) {
     world.emplace();
-    if (world->rank() != 0 && !std::freopen("/dev/null", "w", stdout))
-      throw std::runtime_error("cannot silence the output of the ranks after the first");
+    if (world->rank() != 0 && !std::freopen("/dev/null", "w", stdout)) {
+      fmt::print(stderr, "sphFoam: error: rank {}: cannot send its output to /dev/null\n", world->rank());
+      return exitCode::badInput;
+    }
   }
 #endif
   return runApplication(

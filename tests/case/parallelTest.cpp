@@ -2,7 +2,7 @@
 // ranks (more ranks than cores: --oversubscribe), joined by reconstructPar, is the serial run
 // byte for byte at every written time: the wet bed with its moving gate and a 3D block; so is a
 // restart, in parallel and from a reconstructed time on another number of ranks; SIGTERM stops
-// every rank at the same step. What it does
+// every rank at the same step, and a rank killed leaves every written time readable. What it does
 // not run yet, and a decomposition that does not fit mpirun's ranks, are one line and no file
 // changed.
 #include <map>
@@ -93,6 +93,15 @@ TEST(Parallel, RestartsEqualTheSerialRunOnTheSameOrAnotherNumberOfRanks) {
   const RunResult again = runParallel(c, 2);
   ASSERT_EQ(again.exitCode, 0) << again.errors;
   EXPECT_NE(again.output.find("Starting time loop at t = 0.03"), std::string::npos) << again.output;
+  // Post-processing reads the case's own times: before reconstructPar it says so.
+  {
+    Case decomposedOnly(c, "parallel_restart_decomposedOnly");
+    for (const auto& t : decomposedOnly.times()) fs::remove_all(decomposedOnly.dir() / t.name);
+    const RunResult front = decomposedOnly.run("waveFront", 1);
+    EXPECT_EQ(front.exitCode, 1);
+    EXPECT_NE(front.errors.find("the case is decomposed (processor0 ...): run reconstructPar first"),
+              std::string::npos) << front.errors;
+  }
   ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
   expectSameTimes(serial, c, 0.0, "2 ranks, restarted at 0.03 s");
 
@@ -132,6 +141,36 @@ TEST(Parallel, SigtermStopsEveryRankAtTheSameStep) {
   EXPECT_LT(times0.back().value, 1.5);
   EXPECT_EQ(c.run("reconstructPar", 1, "-latestTime").exitCode, 0);
   EXPECT_TRUE(fs::exists(c.dir() / times0.back().name / "particles.vtp"));
+}
+
+// A rank killed with SIGKILL mid-run (mpirun then ends the others) leaves every written time of
+// every processor directory readable (each written under a temporary name and renamed), and
+// reconstructPar joins the times they all hold.
+TEST(Parallel, ARankKilledLeavesEveryWrittenTimeReadable) {
+  Case c = wetBed("parallel_sigkill");
+  c.set("system/controlDict", "endTime", "1.5");
+  c.set("system/controlDict", "writeInterval", "0.002");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  decompose(c, {2, 1, 1});
+  const std::string command = fmt::format(
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} -q --oversubscribe -np 2 -x "
+      "OMP_NUM_THREADS=1 {} -parallel -case {} > {} 2>&1 & pid=$!; sleep 3; "
+      "pkill -KILL -n -f -- '-parallel -case {}'; wait $pid",
+      SPH_MPIEXEC, applicationPath("sphFoam").string(), c.dir().string(),
+      (c.dir() / "log.sigkill").string(), c.dir().string());
+  std::system(command.c_str());
+  std::size_t written = 0;
+  for (const std::string processor : {"processor0", "processor1"}) {
+    for (const auto& t : io::listTimeDirectories(c.dir() / processor)) {
+      EXPECT_NO_THROW(io::readParticles(c.dir() / processor / t.name / "particles.vtp"))
+          << processor << "/" << t.name;
+      ++written;
+    }
+  }
+  EXPECT_GT(written, 4u);  // a few writes before the kill, and not to the end
+  EXPECT_FALSE(fs::exists(c.dir() / "processor0" / "1.5"));
+  const RunResult r = c.run("reconstructPar", 1, "-latestTime");
+  EXPECT_EQ(r.exitCode, 0) << r.errors;
 }
 
 // Refusals: one line on stderr naming the file or the entry, exit code 1, no file changed.

@@ -250,7 +250,7 @@ double plateMovingPower(const Vec<2>& v, const ModelSettings& models,
                         const InteractionCoefficients& coeff) {
   const PlateAndWater c(v, true);
   const auto e = c.evaluate(models, coeff);
-  return BoundaryPower<2>(models, c.p.kind)(e.state, c.p.kind, e.list, coeff);
+  return BoundaryPower<2>(models, c.p.kind).sum(e.state, c.p.kind, e.list, coeff, nullptr).value();
 }
 
 TEST(BoundaryPower, PlatePushingIntoStillWaterDoesPositiveWork) {
@@ -332,7 +332,7 @@ TEST(BoundaryPower, SameBitsForAnyThreadCountAndMemoryOrder) {
     list.build(q.position, q.id, q.kind);
     std::vector<PairState<2>> state;
     packState(q.position, q.velocity, q.density, q, water(), state);
-    return BoundaryPower<2>(models, q.kind)(state, q.kind, list, coeff);
+    return BoundaryPower<2>(models, q.kind).sum(state, q.kind, list, coeff, nullptr).value();
   };
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);

@@ -46,22 +46,30 @@ void FunctionObjectList::executeStart(const io::ParticleFileData& state, long st
   }
 }
 
+bool FunctionObjectList::due(const Entry& e, double time, long step, bool writeStep) {
+  if (e.lastStep == step) return false;
+  switch (e.control) {
+    case Control::timeStep: return step % static_cast<long>(e.interval) == 0;
+    case Control::runTime: return time >= e.nextTime * (1.0 - 1e-12);
+    case Control::writeTime: return writeStep && (e.writes + 1) % static_cast<long>(e.interval) == 0;
+  }
+  return false;
+}
+
+bool FunctionObjectList::anyDue(double time, long step, bool writeStep) const {
+  for (const auto& e : entries_)
+    if (due(e, time, step, writeStep)) return true;
+  return false;
+}
+
 void FunctionObjectList::execute(double time, long step, bool writeStep,
                                  const std::function<const io::ParticleFileData&()>& state) {
   for (auto& e : entries_) {
     if (e.lastStep == step) continue;
-    bool due = false;
-    switch (e.control) {
-      case Control::timeStep: due = step % static_cast<long>(e.interval) == 0; break;
-      case Control::runTime:
-        due = time >= e.nextTime * (1.0 - 1e-12);
-        if (due) e.nextTime = nextMultipleAfter(time, e.interval);
-        break;
-      case Control::writeTime:
-        if (writeStep) due = ++e.writes % static_cast<long>(e.interval) == 0;
-        break;
-    }
-    if (!due) continue;
+    const bool run = due(e, time, step, writeStep);
+    if (e.control == Control::writeTime && writeStep) ++e.writes;
+    if (!run) continue;
+    if (e.control == Control::runTime) e.nextTime = nextMultipleAfter(time, e.interval);
     e.lastStep = step;
     e.object->execute(state());
   }

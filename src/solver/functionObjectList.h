@@ -35,6 +35,9 @@ class FunctionObjectList {
   // state only if one is. writeStep: the solver writes this step.
   void execute(double time, long step, bool writeStep,
                const std::function<const io::ParticleFileData&()>& state);
+  // Whether execute(time, step, writeStep, ...) would run any of them (it changes nothing): a
+  // parallel run gathers the state only then.
+  bool anyDue(double time, long step, bool writeStep) const;
   // At the end of the run (plots and summaries).
   void end();
 
@@ -50,6 +53,7 @@ class FunctionObjectList {
     long writes = 0;        // writeTime: writes seen
     long lastStep = -1;     // the step it last ran at
   };
+  static bool due(const Entry& e, double time, long step, bool writeStep);
   std::vector<Entry> entries_;
 };
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -128,9 +129,6 @@ void refuseWhatIsNotParallelYet(const CaseInput& in, const fs::path& caseDir) {
     if (p) refuse(start, "domain.periodic");
   for (bool o : in.start.outflow)
     if (o) refuse(start, "domain.outflow");
-  if (!in.functions.empty())
-    refuse((caseDir / "system" / "controlDict").string(),
-           "functions (run the post-processing utilities after reconstructPar)");
 }
 
 // The bodies with moving particles on any rank.
@@ -139,6 +137,12 @@ std::vector<bool> movingBodiesOfAll(const io::ParticleFileData& start, const par
   for (std::size_t b = 0; b < moves.size(); ++b) moves[b] = world.max(moves[b] ? 1.0 : 0.0) > 0.0;
   return moves;
 }
+
+// A function object's error that every rank knows of (firstError): rank 0 reports it, as a
+// serial run's, and the others end quietly.
+struct FunctionObjectFailed {
+  std::string message;  // rank 0's; "" on the others
+};
 
 template <int Dim>
 class ParallelRun {
@@ -180,7 +184,10 @@ class ParallelRun {
     const FluidEnergy startEnergy = energy();
     initialEnergy_ = in_.startTime.initialEnergy.value_or(startEnergy.mechanical());
     RunTime runTime(in_.caseDir, in_.control, in_.controlDictStamp, time_, stepIndex_, rest_,
-                    [this] { write(); });
+                    [this] {
+                      write();
+                      runFunctionObjects(true);
+                    });
     runTime.combineSignalsWith([this](int signal) { return static_cast<int>(world_.max(signal)); });
     runTime_ = &runTime;
     const std::int64_t particles = world_.sum(static_cast<std::int64_t>(own_.size()));
@@ -189,6 +196,7 @@ class ParallelRun {
               world_.size(), particles, own_.size(),
               static_cast<long>(world_.max(static_cast<double>(own_.size()))), haloRadius_,
               Simulation<Dim>::Integrator::evaluationsPerStep + (in_.models.shepard ? 1 : 0));
+    runFunctionObjectsAtStart();
     log::info("Starting time loop at t = {} (step {})\n", runTime.value(), runTime.timeIndex());
     const auto wallStart = std::chrono::steady_clock::now();
     const long firstStep = runTime.timeIndex();
@@ -219,9 +227,11 @@ class ParallelRun {
         progress(runTime, wallStart, runTime.timeIndex() - stepsAtWrite);
         stepsAtWrite = runTime.timeIndex();
       }
+      runFunctionObjects(runTime.writeTime());
     }
     if (exitCode == exitCode::ok) exitCode = runTime.exitStatus();
     writer_.finish();
+    if (world_.rank() == 0) in_.functions.end();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     log::info("\nEnd of run: t = {:.12g}, {} steps, {} particles, {} ranks", runTime.value(),
@@ -269,6 +279,59 @@ class ParallelRun {
 
  private:
   SimulationSetup<Dim> setup() const { return setup_; }  // a copy for each local Simulation
+
+  // The whole state on rank 0, as the serial run hands its function objects (id order); an
+  // empty one on the others. Every rank must call it.
+  const io::ParticleFileData& gatherAll() {
+    collectOwn();
+    std::vector<std::vector<std::byte>> to(boxes_.size());
+    std::vector<std::size_t> all(own_.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    to[0] = pack(own_, all);
+    ParticleSet<Dim> whole;
+    for (const auto& message : world_.exchange(to)) append(whole, message, withGhosts_);
+    whole_ = in_.start;
+    whole_.subdomain = -1;
+    whole_.subdomainBoxes.clear();
+    io::fillParticleData(whole, [&](double rho) { return eos_.pressure(rho); }, whole_);
+    whole_.time = time_;
+    return whole_;
+  }
+
+  // Rank 0 runs the function objects (they write postProcessing/ as in a serial run) on the
+  // gathered state, gathered only where one is due; an error there ends every rank as one line.
+  void runFunctionObjects(bool writeStep) {
+    if (in_.functions.empty()) return;
+    const long step = stepIndex_;
+    const bool due = world_.max(world_.rank() == 0 && in_.functions.anyDue(time_, step, writeStep) ? 1.0 : 0.0) > 0.0;
+    const io::ParticleFileData* state = due ? &gatherAll() : nullptr;
+    std::string error;
+    if (world_.rank() == 0) {
+      try {
+        in_.functions.execute(time_, step, writeStep, [&]() -> const io::ParticleFileData& { return *state; });
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    if (const auto e = firstError(world_, error)) {
+      writer_.finish();
+      throw FunctionObjectFailed{*e};
+    }
+  }
+
+  void runFunctionObjectsAtStart() {
+    if (in_.functions.empty()) return;
+    const io::ParticleFileData& state = gatherAll();
+    std::string error;
+    if (world_.rank() == 0) {
+      try {
+        in_.functions.executeStart(state, stepIndex_);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    if (const auto e = firstError(world_, error)) throw FunctionObjectFailed{*e};
+  }
 
   // This rank's own particles as they are now (the local set's counted ones).
   void collectOwn() {
@@ -417,6 +480,7 @@ class ParallelRun {
   std::vector<Vec<Dim>> anchor_;                    // id -> position at the last partition
   TimeWriter writer_;
   io::ParticleFileData metadata_;  // the field data; particle arrays refilled at writes
+  io::ParticleFileData whole_;     // rank 0: every rank's particles, for the function objects
   RunTime* runTime_ = nullptr;     // while run() runs
 };
 
@@ -477,6 +541,9 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
   try {
     if (in->start.dimension == 2) return ParallelRun<2>(std::move(*in), world).run();
     return ParallelRun<3>(std::move(*in), world).run();
+  } catch (const FunctionObjectFailed& failed) {
+    if (world.rank() == 0) throw InputError(failed.message);
+    return exitCode::badInput;
   } catch (const std::exception& e) {
     // Found by one rank while the others go on: they would wait for it for ever.
     fmt::print(stderr, "sphFoam: error: {} (rank {})\n", e.what(), world.rank());

@@ -2,9 +2,9 @@
 // ranks (more ranks than cores: --oversubscribe), joined by reconstructPar, is the serial run
 // byte for byte at every written time: the wet bed with its moving gate and a 3D block; so is a
 // restart, in parallel and from a reconstructed time on another number of ranks; SIGTERM stops
-// every rank at the same step, and a rank killed leaves every written time readable. What it does
-// not run yet, and a decomposition that does not fit mpirun's ranks, are one line and no file
-// changed.
+// every rank at the same step, and a rank killed leaves every written time readable; the function
+// objects write the serial run's files. What it does not run yet, and a decomposition that does
+// not fit mpirun's ranks, are one line and no file changed.
 #include <map>
 #include <string>
 
@@ -118,6 +118,34 @@ TEST(Parallel, RestartsEqualTheSerialRunOnTheSameOrAnotherNumberOfRanks) {
   expectSameTimes(serial, other, 0.03, "3 ranks to 0.03 s, then 4 from the reconstructed time");
 }
 
+// The function objects run on rank 0 on the state of all ranks, where they are due: the wet
+// bed's waveFront at every write and probes at every step write the serial run's files.
+TEST(Parallel, FunctionObjectsWriteWhatTheSerialRunWrites) {
+  Case serial("wetDamBreak", "parallel_functions_serial");
+  serial.runUntil(0.03, 0.01);
+  serial.set("system/controlDict", "functions.gauge",
+             "{type: probes, executeControl: timeStep, probeLocations: [[0.5, 0, 0.01]]}");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case c(serial, "parallel_functions");
+  const RunResult s = serial.run("sphFoam");
+  ASSERT_EQ(s.exitCode, 0) << s.errors;
+  decompose(c, {3, 1, 1});
+  const RunResult r = runParallel(c, 3);
+  ASSERT_EQ(r.exitCode, 0) << r.errors;
+  for (const std::string file : {"waveFront/0/waveFront.dat", "gauge/0/p", "gauge/0/U"}) {
+    const fs::path path = fs::path("postProcessing") / file;
+    ASSERT_TRUE(fs::exists(c.dir() / path)) << path;
+    // The header names the case (its directory): the rest is the serial run's to the byte.
+    const auto body = [](const std::string& text) {
+      return text.rfind("# ", 0) == 0 && text.find(" of case ") < text.find('\n')
+                 ? text.substr(text.find('\n'))
+                 : text;
+    };
+    EXPECT_TRUE(body(readText(c.dir() / path)) == body(readText(serial.dir() / path))) << path << " differs";
+  }
+  EXPECT_FALSE(fs::exists(c.dir() / "processor1" / "postProcessing"));
+}
+
 // SIGTERM to mpirun (which passes it to the ranks) stops every rank at the same step, each
 // writing that time, which reconstructPar joins.
 TEST(Parallel, SigtermStopsEveryRankAtTheSameStep) {
@@ -192,8 +220,8 @@ TEST(Parallel, BadInputIsOneLineAndChangesNoFile) {
   c.set("system/sphSchemes", "boundary", "{model: mDBC}");
   refused(2, {"sphSchemes: boundary.model: mDBC: not run in parallel yet"});
   c.set("system/sphSchemes", "boundary", "{model: dynamic}");
-  c.set("system/controlDict", "functions", "{energy: {type: probes, probeLocations: [[0.3, 0, 0.1]]}}");
-  refused(2, {"controlDict: functions", "not run in parallel yet"});
+  c.set("system/controlDict", "functions", "{gauge: {type: probes, probeLocations: [[30, 0, 0.1]]}}");
+  refused(2, {"probe point (30 0 0.1) is outside the domain"});
   c.set("system/controlDict", "functions", "{}");
   // A processor directory whose latest time the other lacks.
   fs::create_directories(c.dir() / "processor1" / "0.01");

@@ -43,4 +43,21 @@ inline void expectSameTimes(const Case& serial, const Case& joined, double from,
   EXPECT_GT(compared, 0) << what;
 }
 
+// start (a case before its run) decomposed n_x x n_y x n_z, run on that many ranks and
+// reconstructed, in its copy `<prefix>_<n>`, against serial (the same case, run serially): every
+// written time the same bytes. Returns the parallel run's output.
+inline RunResult expectParallelRunIsSerial(const Case& start, const Case& serial,
+                                           const std::array<int, 3>& n, const std::string& prefix) {
+  const int ranks = n[0] * n[1] * n[2];
+  const std::string what = fmt::format("{} ranks ({} x {} x {})", ranks, n[0], n[1], n[2]);
+  Case c(start, fmt::format("{}_{}x{}x{}", prefix, n[0], n[1], n[2]));
+  decompose(c, n);
+  const RunResult r = runParallel(c, ranks);
+  EXPECT_EQ(r.exitCode, 0) << what << ": " << r.errors;
+  if (r.exitCode != 0) return r;
+  EXPECT_EQ(c.run("reconstructPar").exitCode, 0) << what;
+  expectSameTimes(serial, c, 0.0, what);
+  return r;
+}
+
 }  // namespace sph::test

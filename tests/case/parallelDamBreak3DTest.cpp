@@ -18,16 +18,8 @@ TEST(ParallelDamBreak3D, EqualsTheSerialRunBitForBitOnTwoAndFourRanks) {
   ASSERT_EQ(serial.run("preProcess").exitCode, 0);
   Case start(serial, "parallel_damBreak3D_start");
   ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
-  for (const std::array<int, 3> n : {std::array{2, 1, 1}, {2, 2, 1}}) {
-    const int ranks = n[0] * n[1] * n[2];
-    const std::string what = fmt::format("{} ranks ({} x {} x {})", ranks, n[0], n[1], n[2]);
-    Case c(start, fmt::format("parallel_damBreak3D_{}x{}x{}", n[0], n[1], n[2]));
-    decompose(c, n);
-    const RunResult r = runParallel(c, ranks);
-    ASSERT_EQ(r.exitCode, 0) << what << ": " << r.errors;
-    ASSERT_EQ(c.run("reconstructPar").exitCode, 0) << what;
-    expectSameTimes(serial, c, 0.0, what);
-  }
+  for (const std::array<int, 3> n : {std::array{2, 1, 1}, {2, 2, 1}})
+    expectParallelRunIsSerial(start, serial, n, "parallel_damBreak3D");
 }
 
 }  // namespace sph::test

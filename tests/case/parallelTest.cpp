@@ -45,17 +45,11 @@ TEST(Parallel, WetBedEqualsTheSerialRunBitForBitOnOneToFourRanks) {
   ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
   for (const std::array<int, 3> n : {std::array{1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {2, 1, 2}, {4, 1, 1}}) {
     const int ranks = n[0] * n[1] * n[2];
-    const std::string what = fmt::format("{} ranks ({} x {} x {})", ranks, n[0], n[1], n[2]);
-    Case c(start, fmt::format("parallel_wetBed_{}x{}x{}", n[0], n[1], n[2]));
-    decompose(c, n);
-    const RunResult r = runParallel(c, ranks);
-    ASSERT_EQ(r.exitCode, 0) << what << ": " << r.errors;
+    const RunResult r = expectParallelRunIsSerial(start, serial, n, "parallel_wetBed");
     EXPECT_NE(r.output.find(fmt::format("Parallel: {} ranks, 4535 particles", ranks)), std::string::npos) << r.output;
     // Only rank 0 prints: one banner.
     EXPECT_EQ(r.output.find("Application : sphFoam", r.output.find("Application : sphFoam") + 1),
-              std::string::npos) << what;
-    ASSERT_EQ(c.run("reconstructPar").exitCode, 0) << what;
-    expectSameTimes(serial, c, 0.0, what);
+              std::string::npos) << ranks << " ranks";
   }
 }
 
@@ -65,16 +59,8 @@ TEST(Parallel, BlockIn3DEqualsTheSerialRunBitForBit) {
   ASSERT_EQ(serial.run("preProcess").exitCode, 0);
   Case start(serial, "parallel_block3D_start");
   ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
-  for (const std::array<int, 3> n : {std::array{2, 2, 1}, {1, 1, 3}}) {
-    const int ranks = n[0] * n[1] * n[2];
-    const std::string what = fmt::format("{} ranks ({} x {} x {})", ranks, n[0], n[1], n[2]);
-    Case c(start, fmt::format("parallel_block3D_{}x{}x{}", n[0], n[1], n[2]));
-    decompose(c, n);
-    const RunResult r = runParallel(c, ranks);
-    ASSERT_EQ(r.exitCode, 0) << what << ": " << r.errors;
-    ASSERT_EQ(c.run("reconstructPar").exitCode, 0) << what;
-    expectSameTimes(serial, c, 0.0, what);
-  }
+  for (const std::array<int, 3> n : {std::array{2, 2, 1}, {1, 1, 3}})
+    expectParallelRunIsSerial(start, serial, n, "parallel_block3D");
 }
 
 // A parallel run stopped at 0.03 s and started again goes on as the serial run; so does one

@@ -299,16 +299,30 @@ class ParallelRun {
   }
 
   // Rank 0 runs the function objects (they write postProcessing/ as in a serial run) on the
-  // gathered state, gathered only where one is due; an error there ends every rank as one line.
+  // gathered state, gathered only where one is due.
   void runFunctionObjects(bool writeStep) {
     if (in_.functions.empty()) return;
     const long step = stepIndex_;
     const bool due = world_.max(world_.rank() == 0 && in_.functions.anyDue(time_, step, writeStep) ? 1.0 : 0.0) > 0.0;
     const io::ParticleFileData* state = due ? &gatherAll() : nullptr;
+    onRankZero([&] {
+      in_.functions.execute(time_, step, writeStep, [&]() -> const io::ParticleFileData& { return *state; });
+    });
+  }
+
+  void runFunctionObjectsAtStart() {
+    if (in_.functions.empty()) return;
+    const io::ParticleFileData& state = gatherAll();
+    onRankZero([&] { in_.functions.executeStart(state, stepIndex_); });
+  }
+
+  // action on rank 0 alone; an error there ends every rank, rank 0 saying it in one line.
+  template <typename Action>
+  void onRankZero(Action&& action) {
     std::string error;
     if (world_.rank() == 0) {
       try {
-        in_.functions.execute(time_, step, writeStep, [&]() -> const io::ParticleFileData& { return *state; });
+        action();
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -317,20 +331,6 @@ class ParallelRun {
       writer_.finish();
       throw FunctionObjectFailed{*e};
     }
-  }
-
-  void runFunctionObjectsAtStart() {
-    if (in_.functions.empty()) return;
-    const io::ParticleFileData& state = gatherAll();
-    std::string error;
-    if (world_.rank() == 0) {
-      try {
-        in_.functions.executeStart(state, stepIndex_);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    if (const auto e = firstError(world_, error)) throw FunctionObjectFailed{*e};
   }
 
   // This rank's own particles as they are now (the local set's counted ones).

@@ -31,8 +31,13 @@ find_package(OpenMP REQUIRED)
 option(SPHFOAM_MPI "Build the MPI parts (doc/parallel.md)" ON)
 if(SPHFOAM_MPI)
   find_package(MPI COMPONENTS CXX)
-  if(NOT MPI_CXX_FOUND)
-    message(STATUS "MPI not found: building without it (serial only)")
+  # Zoltan (libtrilinos-zoltan-dev) partitions and rebalances the subdomains. Found by hand:
+  # Debian 12's ZoltanConfig.cmake links libscotch.so and libptscotch.so, which only the
+  # (unneeded) Scotch -dev packages provide; the shared library resolves them itself.
+  find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
+  find_library(ZOLTAN_LIBRARY trilinos_zoltan)
+  if(NOT MPI_CXX_FOUND OR NOT ZOLTAN_INCLUDE_DIR OR NOT ZOLTAN_LIBRARY)
+    message(STATUS "MPI or Zoltan not found: building without them (serial only)")
     set(SPHFOAM_MPI OFF)
   endif()
 endif()

@@ -13,6 +13,9 @@
 #include "parallel/decomposeParDict.h"
 #include "parallel/processorDirectories.h"
 #include "parallel/subdomainBoxes.h"
+#ifdef SPHFOAM_MPI
+#include "parallel/rcbBoxes.h"
+#endif
 #include "postProcess/timeSelection.h"
 
 namespace sph::parallel {
@@ -42,6 +45,26 @@ io::ParticleFileData subset(const io::ParticleFileData& data, const std::vector<
   return part;
 }
 
+// The subdomains' boxes by the dictionary's method.
+SubdomainBoxes boxesFor(const DecomposeSettings& settings, const io::ParticleFileData& data) {
+  const bool hasFluid = std::count(data.kind.begin(), data.kind.end(), 0) > 0;
+  if (settings.method == DecompositionMethod::simple) {
+    std::vector<io::Vec3> balanced;
+    for (std::size_t i = 0; i < data.size(); ++i)
+      if (balanceWeight(settings, data.kind[i], hasFluid) > 0) balanced.push_back(data.position[i]);
+    return SubdomainBoxes::simple(balanced, settings.n, data.domainMin, data.domainMax);
+  }
+#ifdef SPHFOAM_MPI
+  std::vector<double> weight(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) weight[i] = balanceWeight(settings, data.kind[i], hasFluid);
+  static const Communicator self;  // decomposePar is one process: MPI as a singleton
+  return rcbBoxes(self, data.position, weight, settings.subdomains, data.domainMin, data.domainMax,
+                  settings.rcbTolerance());
+#else
+  return SubdomainBoxes::simple(data.position, settings.n, data.domainMin, data.domainMax);  // not reached: refused on reading
+#endif
+}
+
 }  // namespace
 
 void decomposePar(const fs::path& caseDir, const DecomposeOptions& options) {
@@ -65,13 +88,7 @@ void decomposePar(const fs::path& caseDir, const DecomposeOptions& options) {
       throw InputError(fmt::format("{}: holds subdomain {} of a decomposed case, not a whole case",
                                    (timeDir / "particles.vtp").string(), data.subdomain));
     const DecomposeSettings settings = readDecomposeParDict(caseDir, data.dimension);
-    std::vector<io::Vec3> balanced;
-    if (settings.balanceFluid)
-      for (std::size_t i = 0; i < data.size(); ++i)
-        if (data.kind[i] == 0) balanced.push_back(data.position[i]);
-    if (balanced.empty()) balanced = data.position;  // no fluid (or balance: particles)
-    const SubdomainBoxes boxes =
-        SubdomainBoxes::simple(balanced, settings.n, data.domainMin, data.domainMax);
+    const SubdomainBoxes boxes = boxesFor(settings, data);
     std::vector<std::vector<std::size_t>> members(boxes.size());
     for (std::size_t i = 0; i < data.size(); ++i)
       members[static_cast<std::size_t>(boxes.owner(data.position[i]))].push_back(i);
@@ -106,9 +123,10 @@ void decomposePar(const fs::path& caseDir, const DecomposeOptions& options) {
     const double mean = static_cast<double>(data.size()) / subdomains;
     const double meanFluid = static_cast<double>(fluid) / subdomains;
     log::info("Time {}: {} particles into {} subdomains:{}; largest / mean {:.3f}, of the fluid "
-              "{:.3f} (balance: {})",
+              "{:.3f} (method: {}, balance: {})",
               t.name, data.size(), subdomains, counts, mean > 0 ? largest / mean : 1.0,
-              meanFluid > 0 ? largestFluid / meanFluid : 1.0, settings.balanceFluid ? "fluid" : "particles");
+              meanFluid > 0 ? largestFluid / meanFluid : 1.0,
+              settings.method == DecompositionMethod::simple ? "simple" : "rcb", settings.balanceFluid ? "fluid" : "particles");
   }
   for (int s = 0; s < subdomains; ++s) io::writePvd(processorDirectory(caseDir, s));
 }

@@ -10,14 +10,23 @@ namespace sph::parallel {
 
 DecomposeSettings readDecomposeParDict(const std::filesystem::path& caseDir, int dimension) {
   const Dictionary dict = Dictionary::read(caseDir / "system" / "decomposeParDict");
-  dict.allowOnly({"numberOfSubdomains", "method", "simpleCoeffs"});
+  dict.allowOnly({"numberOfSubdomains", "method", "simpleCoeffs", "rcbCoeffs", "rebalance"});
   DecomposeSettings s;
   s.subdomains = static_cast<int>(dict.integer("numberOfSubdomains", 1, maxSubdomains));
-  dict.word("method", "simple", {"simple"});
-  s.method = DecompositionMethod::simple;
-  const Dictionary coeffs = dict.subDict("simpleCoeffs");
-  coeffs.allowOnly({"n", "balance"});
+  const bool simple = dict.word("method", "simple", {"simple", "rcb"}) == "simple";
+  s.method = simple ? DecompositionMethod::simple : DecompositionMethod::rcb;
+#ifndef SPHFOAM_MPI
+  if (!simple) dict.fail("method", "rcb needs the MPI build (Zoltan; doc/parallel.md section 2.1)");
+#endif
+  const Dictionary rebalance = dict.optionalSubDict("rebalance");
+  rebalance.allowOnly({"method", "imbalance"});
+  const bool rebalances = rebalance.word("method", "rcb", {"rcb", "none"}) == "rcb";
+  const double imbalance = rebalance.scalar("imbalance", 1.1, Bounds::leftOpen(1.0, 100.0));
+  s.rebalanceImbalance = rebalances ? imbalance : 0.0;
+  const Dictionary coeffs = simple ? dict.subDict("simpleCoeffs") : dict.optionalSubDict("rcbCoeffs");
+  coeffs.allowOnly(simple ? std::vector<std::string>{"n", "balance"} : std::vector<std::string>{"balance"});
   s.balanceFluid = coeffs.word("balance", "fluid", {"fluid", "particles"}) == "fluid";
+  if (!simple) return s;
   const std::vector<double> n = coeffs.scalarList("n", {3}, Bounds::closed(1, maxSubdomains));
   for (int a = 0; a < 3; ++a) {
     if (n[a] != std::floor(n[a]))

@@ -25,6 +25,9 @@ class SubdomainBoxes {
 
   std::size_t size() const { return boxes_.size(); }
   const std::vector<Box>& boxes() const { return boxes_; }
+  // The outer bounds of all the boxes (the domain's, as decomposed).
+  const io::Vec3& outerMin() const { return lo_; }
+  const io::Vec3& outerMax() const { return hi_; }
 
   // The subdomain that owns x: the first box with min <= x < max along every axis, a side on
   // the boxes' outer bound counting as unbounded (a particle that left the domain still has

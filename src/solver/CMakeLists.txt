@@ -5,6 +5,6 @@ target_link_libraries(sphSolver PUBLIC sphIntegrators sphModels sphGeometry sphP
   OpenMP::OpenMP_CXX)
 # sphFoam -parallel (doc/parallel.md): with MPI only.
 if(SPHFOAM_MPI)
-  target_sources(sphSolver PRIVATE parallelRun.cpp)
+  target_sources(sphSolver PRIVATE parallelRun.cpp balanceFile.cpp)
   target_link_libraries(sphSolver PUBLIC sphParallel)
 endif()

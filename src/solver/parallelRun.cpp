@@ -19,8 +19,11 @@
 #include "io/particleConversion.h"
 #include "models/energy.h"
 #include "parallel/communicator.h"
+#include "parallel/decomposeParDict.h"
 #include "parallel/processorDirectories.h"
+#include "parallel/rcbBoxes.h"
 #include "parallel/subdomainBoxes.h"
+#include "solver/balanceFile.h"
 #include "solver/caseInput.h"
 #include "solver/caseState.h"
 #include "solver/runTime.h"
@@ -147,9 +150,11 @@ struct FunctionObjectFailed {
 template <int Dim>
 class ParallelRun {
  public:
-  ParallelRun(CaseInput in, const parallel::Communicator& world)
+  ParallelRun(CaseInput in, const parallel::DecomposeSettings& decomposition,
+              const parallel::Communicator& world)
       : in_(std::move(in)),
         world_(world),
+        decomposition_(decomposition),
         boxes_(in_.start.subdomainBoxes),
         setup_(makeSimulationSetup<Dim>(in_.start, in_.models, in_.fluid,
                                         in_.motionDict ? &*in_.motionDict : nullptr,
@@ -177,6 +182,7 @@ class ParallelRun {
     anchor_.assign(ids, Vec<Dim>::Zero());
     withGhosts_ = world_.max(own_.ghostOffset.empty() ? 0.0 : 1.0) > 0.0;
     moving_ = world_.sum(static_cast<std::int64_t>(own_.count(Kind::movingBoundary))) > 0;
+    hasFluid_ = world_.sum(static_cast<std::int64_t>(own_.count(Kind::fluid))) > 0;
     gravity_ = fromXyz<Dim>(in_.fluid.g);
   }
 
@@ -190,6 +196,7 @@ class ParallelRun {
                     });
     runTime.combineSignalsWith([this](int signal) { return static_cast<int>(world_.max(signal)); });
     runTime_ = &runTime;
+    startName_ = runTime.timeName();
     const std::int64_t particles = world_.sum(static_cast<std::int64_t>(own_.size()));
     log::info("Parallel: {} ranks, {} particles ({} on this rank, the most {}), halo {:.4g} m "
               "({} passes of the support and skin a step)",
@@ -245,6 +252,9 @@ class ParallelRun {
               "messages a step; {} repartitions (migration and new halos, twice the messages)",
               steps > 0 ? halo / steps : 0.0, steps > 0 && particles > 0 ? halo / steps / particles : 0.0,
               world_.size() * (world_.size() - 1), partitions_);
+    if (decomposition_.rebalanceImbalance > 0)
+      log::info("Rebalanced {} times (imbalance over {}; postProcessing/balance)", rebalances_,
+                decomposition_.rebalanceImbalance);
     runTime_ = nullptr;
     return exitCode;
   }
@@ -344,19 +354,31 @@ class ParallelRun {
     own_.reorder(mine);
   }
 
-  // Each particle to the rank whose box owns it; then the halo each rank needs, selected with
-  // the margin, and a new local set.
+  // Each particle to the rank whose box owns it, the boxes drawn anew where the load has
+  // drifted past the threshold; then the halo each rank needs, selected with the margin, and a
+  // new local set.
   void repartition() {
     collectOwn();
-    std::vector<std::vector<std::size_t>> leaving(boxes_.size());
-    for (std::size_t i = 0; i < own_.size(); ++i)
-      leaving[static_cast<std::size_t>(boxes_.owner(toXyz<Dim>(own_.position[i])))].push_back(i);
-    std::vector<std::vector<std::byte>> to(boxes_.size());
-    for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(own_, leaving[b]);
-    ParticleSet<Dim> arrived;
-    for (const auto& message : world_.exchange(to)) append(arrived, message, withGhosts_);
-    own_ = std::move(arrived);
+    migrate();
+    const double imbalance = loadImbalance();
+    double after = imbalance;
+    const bool rebalance = decomposition_.rebalanceImbalance > 0 && imbalance > decomposition_.rebalanceImbalance;
+    if (rebalance) {
+      std::vector<double> weight(own_.size());
+      for (std::size_t i = 0; i < own_.size(); ++i)
+        weight[i] = parallel::balanceWeight(decomposition_, static_cast<int>(own_.kind[i]), hasFluid_);
+      boxes_ = parallel::rcbBoxes(world_, positionsXyz(own_), weight, world_.size(), boxes_.outerMin(),
+                                  boxes_.outerMax(), decomposition_.rcbTolerance());
+      migrate();
+      after = loadImbalance();
+      ++rebalances_;
+    }
+    if (world_.rank() == 0) {  // created at the first step: a run refused at its start writes nothing
+      if (!balance_) balance_.emplace(in_.caseDir, startName_, decomposition_.rebalanceImbalance);
+      balance_->append(time_, stepIndex_, imbalance, rebalance, after);
+    }
 
+    std::vector<std::vector<std::byte>> to(boxes_.size());
     const auto lists = boxes_.haloFor(world_.rank(), positionsXyz(own_), haloRadius_ + margin_);
     sendIds_.assign(boxes_.size(), {});
     for (std::size_t b = 0; b < boxes_.size(); ++b) {
@@ -374,6 +396,28 @@ class ParallelRun {
     sim_.emplace(setup(), std::move(local), time_, stepIndex_);
     sim_->countOnly(std::move(counted));
     repartitionDue_ = false;
+  }
+
+  // own_ to the ranks whose boxes own them.
+  void migrate() {
+    std::vector<std::vector<std::size_t>> leaving(boxes_.size());
+    for (std::size_t i = 0; i < own_.size(); ++i)
+      leaving[static_cast<std::size_t>(boxes_.owner(toXyz<Dim>(own_.position[i])))].push_back(i);
+    std::vector<std::vector<std::byte>> to(boxes_.size());
+    for (std::size_t b = 0; b < boxes_.size(); ++b) to[b] = pack(own_, leaving[b]);
+    ParticleSet<Dim> arrived;
+    for (const auto& message : world_.exchange(to)) append(arrived, message, withGhosts_);
+    own_ = std::move(arrived);
+  }
+
+  // The most loaded rank's own weight (the balance's particles) over the mean; 1 for none.
+  double loadImbalance() const {
+    std::int64_t load = 0;
+    for (std::size_t i = 0; i < own_.size(); ++i)
+      load += parallel::balanceWeight(decomposition_, static_cast<int>(own_.kind[i]), hasFluid_) > 0;
+    const double total = static_cast<double>(world_.sum(load));
+    const double most = world_.max(static_cast<double>(load));
+    return total > 0 ? most * world_.size() / total : 1.0;
   }
 
   // The halo's states of now, from their owners (the same particles since the partition).
@@ -457,6 +501,7 @@ class ParallelRun {
 
   CaseInput in_;
   const parallel::Communicator& world_;
+  parallel::DecomposeSettings decomposition_;  // the balance and when to rebalance
   parallel::SubdomainBoxes boxes_;
   SimulationSetup<Dim> setup_;
   ParticleSet<Dim> own_;  // this rank's particles (as of the last collectOwn)
@@ -464,7 +509,7 @@ class ParallelRun {
   Tait eos_{1000.0, 7.0, 1.0};
   double h_ = 0.0, haloRadius_ = 0.0;
   RestStep rest_;
-  bool withGhosts_ = false, moving_ = false;
+  bool withGhosts_ = false, moving_ = false, hasFluid_ = false;
   Vec<Dim> gravity_ = Vec<Dim>::Zero();
   double time_;
   long stepIndex_;
@@ -473,6 +518,9 @@ class ParallelRun {
   std::string broken_;  // what the last step broke on this rank ("" if sound)
   double haloReceived_ = 0.0;  // halo particles received by this rank, all steps
   long partitions_ = 0;        // repartitions (migration and new halos) of this run
+  long rebalances_ = 0;        // of them, with new boxes
+  std::optional<BalanceFile> balance_;  // rank 0
+  std::string startName_;               // the time name the run started from
   double margin_ = 0.0;        // halo depth beyond the step's reach: how far particles may move
   bool repartitionDue_ = true;
   std::vector<std::vector<std::int64_t>> sendIds_;  // per rank: the ids of its halo from here
@@ -488,6 +536,7 @@ class ParallelRun {
 
 int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
   std::optional<CaseInput> in;
+  parallel::DecomposeSettings decomposition;
   std::string error;
   try {
     const fs::path processorDir = parallel::processorDirectory(caseDir, world.rank());
@@ -505,6 +554,7 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
           (processorDir / in->startName / "particles.vtp").string(), in->start.subdomain, boxes,
           world.rank(), world.size(), world.size(), boxes));
     refuseWhatIsNotParallelYet(*in, caseDir);
+    decomposition = parallel::readDecomposeParDict(caseDir, in->start.dimension);
     in->control.runTimeModifiable = false;  // every rank must run the same settings
   } catch (const std::exception& e) {
     error = e.what();
@@ -539,8 +589,8 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
               omp_get_max_threads(), omp_get_num_procs(), ranksHere);
   }
   try {
-    if (in->start.dimension == 2) return ParallelRun<2>(std::move(*in), world).run();
-    return ParallelRun<3>(std::move(*in), world).run();
+    if (in->start.dimension == 2) return ParallelRun<2>(std::move(*in), decomposition, world).run();
+    return ParallelRun<3>(std::move(*in), decomposition, world).run();
   } catch (const FunctionObjectFailed& failed) {
     if (world.rank() == 0) throw InputError(failed.message);
     return exitCode::badInput;

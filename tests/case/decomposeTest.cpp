@@ -4,6 +4,7 @@
 // as the others (balance: fluid) or as many particles (balance: particles); bad input is one
 // line, a non-zero exit and no file changed.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -25,20 +26,39 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   return files;
 }
 
+// The most particles (fluid ones only, or all) that share one coordinate along an axis with
+// more than one: a lattice plane.
+double largestPlane(const io::ParticleFileData& p, bool fluidOnly) {
+  std::size_t most = 0;
+  for (int a = 0; a < 3; ++a) {
+    std::map<double, std::size_t> plane;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!fluidOnly || p.kind[i] == 0) ++plane[p.position[i][a]];
+    if (plane.size() < 2) continue;  // 2D: y, the one value of the x-z plane
+    for (const auto& [x, n] : plane) most = std::max(most, n);
+  }
+  return static_cast<double>(most);
+}
+
+// method simple: n_x x n_y x n_z; rcb: n's product subdomains.
 void writeDecomposeParDict(const Case& c, const std::array<int, 3>& n,
-                           const std::string& balance = "fluid") {
+                           const std::string& balance = "fluid", const std::string& method = "simple") {
+  const int subdomains = n[0] * n[1] * n[2];
   writeText(c.dir() / "system" / "decomposeParDict",
-            fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n"
-                        "  balance: {}\n",
-                        n[0] * n[1] * n[2], n[0], n[1], n[2], balance));
+            method == "simple"
+                ? fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n"
+                              "  balance: {}\n",
+                              subdomains, n[0], n[1], n[2], balance)
+                : fmt::format("numberOfSubdomains: {}\nmethod: rcb\nrcbCoeffs:\n  balance: {}\n",
+                              subdomains, balance));
 }
 
 // Decomposes every time of c into n subdomains, checks that each holds what its box owns, joins
 // them in a copy without the case's own time directories and compares the two byte for byte.
 void expectRoundTripIsBitwise(const Case& c, const std::array<int, 3>& n, const std::string& copyName,
-                              const std::string& balance = "fluid") {
-  const std::string layout = fmt::format("{} x {} x {} (balance: {})", n[0], n[1], n[2], balance);
-  writeDecomposeParDict(c, n, balance);
+                              const std::string& balance = "fluid", const std::string& method = "simple") {
+  const std::string layout = fmt::format("{} x {} x {} (method: {}, balance: {})", n[0], n[1], n[2], method, balance);
+  writeDecomposeParDict(c, n, balance, method);
   const RunResult d = c.run("decomposePar", 1, "-force -time 0:100");
   ASSERT_EQ(d.exitCode, 0) << layout << ": " << d.errors;
   const int subdomains = n[0] * n[1] * n[2];
@@ -62,6 +82,14 @@ void expectRoundTripIsBitwise(const Case& c, const std::array<int, 3>& n, const 
       const double all = balance == "fluid" ? fluid(whole) : static_cast<double>(whole.size());
       EXPECT_LT(std::abs(counted - all / subdomains), 0.1 * all)
           << layout << ": subdomain " << s << " holds " << counted << " of " << all;
+      // RCB: no part above the mean by more than Zoltan's tolerance (1.05 with the default
+      // rebalancing threshold 1.1, doc/parallel.md 1.4) and a lattice plane for each level of
+      // cuts (they fall between planes: a plane is not split).
+      if (method == "rcb") {
+        const double levels = std::ceil(std::log2(static_cast<double>(subdomains)));
+        EXPECT_LE(counted, 1.05 * all / subdomains + levels * largestPlane(whole, balance == "fluid"))
+            << layout << ": subdomain " << s << " holds " << counted << " of " << all;
+      }
     }
     EXPECT_EQ(total, whole.size()) << layout << " at " << t.name;
   }
@@ -91,6 +119,21 @@ TEST(DecomposePar, WetBedRoundTripIsBitwiseForOneToFourSubdomains) {
   for (const std::array<int, 3> n : {std::array{1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {2, 1, 2}})
     expectRoundTripIsBitwise(c, n, fmt::format("decompose_wetBed_{}x{}", n[0], n[2]));
   expectRoundTripIsBitwise(c, {3, 1, 1}, "decompose_wetBed_3x1_particles", "particles");
+}
+
+// method rcb (Zoltan's recursive coordinate bisection): the same round trip, parts within
+// Zoltan's tolerance of the mean.
+TEST(DecomposePar, RcbRoundTripIsBitwiseWithPartsWithinItsTolerance) {
+  Case c("wetDamBreak", "decompose_rcb_wetBed");
+  c.runUntil(0.02, 0.01);
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
+  ASSERT_EQ(c.run("sphFoam").exitCode, 0);
+  for (const std::array<int, 3> n : {std::array{2, 1, 1}, {3, 1, 1}, {4, 1, 1}})
+    expectRoundTripIsBitwise(c, n, fmt::format("decompose_rcb_wetBed_{}", n[0]), "fluid", "rcb");
+  expectRoundTripIsBitwise(c, {3, 1, 1}, "decompose_rcb_wetBed_3_particles", "particles", "rcb");
+  Case block("", "stillWater3D", "decompose_rcb_block3D");
+  ASSERT_EQ(block.run("preProcess").exitCode, 0);
+  expectRoundTripIsBitwise(block, {4, 1, 1}, "decompose_rcb_block3D_4", "fluid", "rcb");
 }
 
 TEST(DecomposePar, BlockRoundTripIsBitwiseIn3D) {
@@ -140,6 +183,15 @@ TEST(DecomposePar, BadInputIsOneLineAndChangesNoFile) {
   writeText(c.dir() / "system" / "decomposeParDict",
             "numberOfSubdomain: 2\nmethod: simple\nsimpleCoeffs:\n  n: [2, 1, 1]\n");
   refused("decomposePar", "", {"numberOfSubdomain", "did you mean 'numberOfSubdomains'"});
+  writeText(c.dir() / "system" / "decomposeParDict",
+            "numberOfSubdomains: 2\nmethod: rcb\nrcbCoeffs:\n  n: [2, 1, 1]\n");
+  refused("decomposePar", "", {"decomposeParDict:4: rcbCoeffs: unknown key 'n'", "balance"});
+  writeText(c.dir() / "system" / "decomposeParDict",
+            "numberOfSubdomains: 2\nmethod: rcb\nrebalance:\n  imbalance: 1\n");
+  refused("decomposePar", "", {"rebalance.imbalance", "1"});
+  writeText(c.dir() / "system" / "decomposeParDict",
+            "numberOfSubdomains: 2\nmethod: rcb\nrebalance:\n  method: zoltan\n");
+  refused("decomposePar", "", {"rebalance.method", "zoltan", "rcb", "none"});
   writeDecomposeParDict(c, {2, 1, 1}, "water");
   refused("decomposePar", "", {"simpleCoeffs.balance", "water", "fluid", "particles"});
   writeDecomposeParDict(c, {2, 1, 1});

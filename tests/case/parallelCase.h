@@ -10,12 +10,19 @@
 
 namespace sph::test {
 
-inline void decompose(const Case& c, const std::array<int, 3>& n, const std::string& options = "") {
-  writeText(c.dir() / "system" / "decomposeParDict",
-            fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n",
-                        n[0] * n[1] * n[2], n[0], n[1], n[2]));
+// decomposePar -force on c with that system/decomposeParDict.
+inline void decomposeWith(const Case& c, const std::string& decomposeParDict, const std::string& options = "") {
+  writeText(c.dir() / "system" / "decomposeParDict", decomposeParDict);
   const RunResult r = c.run("decomposePar", 1, "-force " + options);
   ASSERT_EQ(r.exitCode, 0) << r.errors;
+}
+
+// method simple, n_x x n_y x n_z.
+inline void decompose(const Case& c, const std::array<int, 3>& n, const std::string& options = "") {
+  decomposeWith(c,
+            fmt::format("numberOfSubdomains: {}\nmethod: simple\nsimpleCoeffs:\n  n: [{}, {}, {}]\n",
+                        n[0] * n[1] * n[2], n[0], n[1], n[2]),
+            options);
 }
 
 // mpirun -np ranks sphFoam -parallel on c, one thread a rank; -q: without mpirun's own lines

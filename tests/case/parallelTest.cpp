@@ -6,6 +6,7 @@
 // objects write the serial run's files. What it does not run yet, and a decomposition that does
 // not fit mpirun's ranks, are one line and no file changed.
 #include <map>
+#include <sstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -102,6 +103,79 @@ TEST(Parallel, RestartsEqualTheSerialRunOnTheSameOrAnotherNumberOfRanks) {
   ASSERT_EQ(four.exitCode, 0) << four.errors;
   ASSERT_EQ(other.run("reconstructPar").exitCode, 0);
   expectSameTimes(serial, other, 0.03, "3 ranks to 0.03 s, then 4 from the reconstructed time");
+}
+
+namespace {
+
+// The rows of postProcessing/balance/<start>/balance.dat: time, step, imbalance, rebalanced,
+// imbalance after.
+std::vector<std::array<double, 5>> balanceRows(const Case& c, const std::string& start) {
+  std::vector<std::array<double, 5>> rows;
+  std::istringstream in(readText(c.dir() / "postProcessing" / "balance" / start / "balance.dat"));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::array<double, 5> row{};
+    std::istringstream fields(line);
+    for (double& v : row) fields >> v;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double largestImbalance(const std::vector<std::array<double, 5>>& rows) {
+  double most = 0.0;
+  for (const auto& r : rows) most = std::max(most, r[2]);
+  return most;
+}
+
+}  // namespace
+
+// Rebalancing (doc/parallel.md 2.5): the wet bed to 0.3 s on 3 ranks, decomposed by RCB, whose
+// water runs downstream out of the reservoir's subdomain. Without rebalancing the most loaded
+// rank holds 1.25 times the mean by then; with a threshold of 1.02 Zoltan draws new boxes many
+// times, each within its tolerance (1.01), the imbalance stays near the threshold, and the
+// particles are the serial run's bit for bit, also across a restart from boxes rebalanced.
+TEST(Parallel, RebalancingKeepsTheLoadEvenAndTheSerialRunsBits) {
+  Case serial("wetDamBreak", "parallel_rebalance_serial");
+  serial.runUntil(0.3, 0.05);
+  serial.set("system/controlDict", "functions", "{}");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case start(serial, "parallel_rebalance_start");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  const std::string rcb = "numberOfSubdomains: 3\nmethod: rcb\nrebalance:\n";
+
+  Case fixed(start, "parallel_rebalance_none");
+  decomposeWith(fixed, rcb + "  method: none\n");
+  ASSERT_EQ(runParallel(fixed, 3).exitCode, 0);
+  const auto drifting = balanceRows(fixed, "0");
+  ASSERT_FALSE(drifting.empty());
+  EXPECT_GT(largestImbalance(drifting), 1.2);
+  for (const auto& r : drifting) EXPECT_EQ(r[3], 0.0) << "rebalanced at " << r[0];
+
+  Case c(start, "parallel_rebalance");
+  decomposeWith(c, rcb + "  imbalance: 1.02\n");
+  c.set("system/controlDict", "endTime", "0.2");
+  ASSERT_EQ(runParallel(c, 3).exitCode, 0);
+  c.set("system/controlDict", "endTime", "0.3");
+  const RunResult again = runParallel(c, 3);
+  ASSERT_EQ(again.exitCode, 0) << again.errors;
+  int rebalances = 0;
+  for (const std::string& from : {"0", "0.2"}) {
+    const auto rows = balanceRows(c, from);
+    ASSERT_FALSE(rows.empty()) << from;
+    // Checked at each repartition (a few steps apart), the load drifts past the threshold by at
+    // most what it gains between two: under 0.011 in the run without rebalancing, at 1.2.
+    EXPECT_LT(largestImbalance(rows), 1.03) << "from " << from;
+    for (const auto& r : rows) {
+      if (r[3] == 0.0) continue;
+      ++rebalances;
+      EXPECT_GT(r[2], 1.02) << "rebalanced at " << r[0] << " below the threshold";
+      EXPECT_LE(r[4], 1.01) << "Zoltan's boxes at " << r[0] << " beyond its tolerance";
+    }
+  }
+  EXPECT_GE(rebalances, 5);
+  EXPECT_EQ(c.run("reconstructPar").exitCode, 0);
+  expectSameTimes(serial, c, 0.0, "3 ranks rebalanced, restarted at 0.2 s");
 }
 
 // The function objects run on rank 0 on the state of all ranks, where they are due: the wet

@@ -26,7 +26,7 @@ export SPH_TEST_CALLS="$calls" SPH_TEST_INSTALLED="$work/installed"
 PATH=$work/tools:$PATH
 export PATH
 
-base="build-essential cmake ninja-build pkg-config libyaml-cpp-dev libvtk9-dev libeigen3-dev libfmt-dev libexpat1-dev gnuplot-nox xvfb xauth python3-vtk9 python3-numpy libopenmpi-dev openmpi-bin"
+base="build-essential cmake ninja-build pkg-config libyaml-cpp-dev libvtk9-dev libeigen3-dev libfmt-dev libexpat1-dev gnuplot-nox xvfb xauth python3-vtk9 python3-numpy libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev"
 
 section "-help"
 runCmd "$root/bin/sphFoamInstall" -help

@@ -121,6 +121,10 @@ if(SPHFOAM_MPI)
   sph_case_test(parallelTest parallelTest.cpp)
   target_compile_definitions(parallelTest PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(parallelTest decomposePar reconstructPar)
+  # Every 2D tutorial, periodic axes and outflow sides under -parallel.
+  sph_case_test(parallelTutorialsTest parallelTutorialsTest.cpp)
+  target_compile_definitions(parallelTutorialsTest PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(parallelTutorialsTest decomposePar reconstructPar)
   # damBreak3D shortened (label "parallel": a couple of minutes, in bin/sphFoamTest's default run).
   sph_case_test(parallelDamBreak3DTest parallelDamBreak3DTest.cpp LABEL parallel)
   target_compile_definitions(parallelDamBreak3DTest PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -103,9 +103,17 @@ double SubdomainBoxes::distance(std::size_t b, const io::Vec3& x) const {
   const Box& box = boxes_[b];
   double d2 = 0.0;
   for (int a = 0; a < 3; ++a) {
-    const double below = box[a] == lo_[a] ? 0.0 : box[a] - x[a];
-    const double above = box[a + 3] == hi_[a] ? 0.0 : x[a] - box[a + 3];
-    const double d = std::max({0.0, below, above});
+    double d;
+    if (periodic_[a]) {  // the sides are real ones; the nearest of x's images
+      const double period = hi_[a] - lo_[a];
+      d = std::numeric_limits<double>::infinity();
+      for (const double image : {x[a] - period, x[a], x[a] + period})
+        d = std::min(d, std::max({0.0, box[a] - image, image - box[a + 3]}));
+    } else {
+      const double below = box[a] == lo_[a] ? 0.0 : box[a] - x[a];
+      const double above = box[a + 3] == hi_[a] ? 0.0 : x[a] - box[a + 3];
+      d = std::max({0.0, below, above});
+    }
     d2 += d * d;
   }
   return std::sqrt(d2);

@@ -34,7 +34,12 @@ class SubdomainBoxes {
   // an owner until the solver removes it).
   int owner(const io::Vec3& x) const;
 
-  // How far x is from box b (0 inside; its outer sides unbounded, as for owner()).
+  // Periodic axes (x, y, z) of the case: their period is the boxes' outer extent, and distance()
+  // counts across the seam (a particle near the max is near a box at the min).
+  void setPeriodic(const std::array<bool, 3>& periodic) { periodic_ = periodic; }
+
+  // How far x is from box b (0 inside; its outer sides unbounded, as for owner(), except on a
+  // periodic axis: there the nearest image's distance).
   double distance(std::size_t b, const io::Vec3& x) const;
 
   // The halo each other subdomain needs from subdomain self: for every b != self, the indices
@@ -45,6 +50,7 @@ class SubdomainBoxes {
  private:
   std::vector<Box> boxes_;
   io::Vec3 lo_, hi_;  // the outer bounds of all boxes
+  std::array<bool, 3> periodic_{};
 };
 
 }  // namespace sph::parallel

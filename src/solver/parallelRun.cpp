@@ -127,11 +127,6 @@ void refuseWhatIsNotParallelYet(const CaseInput& in, const fs::path& caseDir) {
   if (in.models.boundary == BoundaryModel::mDBC) refuse(schemes, "boundary.model: mDBC");
   if (in.models.turbulence == TurbulenceModel::sps) refuse(schemes, "turbulence.model: sps");
   if (in.models.shifting == ShiftingModel::fickian) refuse(schemes, "shifting.model: fickian");
-  const std::string start = (caseDir / "system" / "preProcessDict").string();
-  for (bool p : in.start.periodic)
-    if (p) refuse(start, "domain.periodic");
-  for (bool o : in.start.outflow)
-    if (o) refuse(start, "domain.outflow");
 }
 
 // The bodies with moving particles on any rank.
@@ -183,6 +178,9 @@ class ParallelRun {
     withGhosts_ = world_.max(own_.ghostOffset.empty() ? 0.0 : 1.0) > 0.0;
     moving_ = world_.sum(static_cast<std::int64_t>(own_.count(Kind::movingBoundary))) > 0;
     hasFluid_ = world_.sum(static_cast<std::int64_t>(own_.count(Kind::fluid))) > 0;
+    hasOutflow_ = setup_.domain.hasOutflow();
+    outflow_ = {in_.startTime.outflowParticles, in_.startTime.outflowMass, in_.startTime.outflowEnergy};
+    boxes_.setPeriodic(in_.start.periodic);
     gravity_ = fromXyz<Dim>(in_.fluid.g);
   }
 
@@ -244,6 +242,9 @@ class ParallelRun {
     log::info("\nEnd of run: t = {:.12g}, {} steps, {} particles, {} ranks", runTime.value(),
               runTime.timeIndex() - firstStep, world_.sum(static_cast<std::int64_t>(ownCount())),
               world_.size());
+    if (outflow_.particles > 0)
+      log::info("Outflow: {} fluid particles ({:.6g} kg{}) have left the domain since the start",
+                outflow_.particles, outflow_.mass, Dim == 2 ? " per metre" : "");
     log::info("Wall time {:.3f} s, {:.4g} particle-steps per second", wall,
               wall > 0 ? particleSteps / wall : 0.0);
     const long steps = runTime.timeIndex() - firstStep;
@@ -273,22 +274,42 @@ class ParallelRun {
   }
 
   void advance(double dt, double end) {
+    const std::size_t before = sim_->particles().size();
     sim_->advance(dt, end);
     broken_ = sim_->breakdown();
     if (moving_) boundaryWork_ += dt * world_.sum(sim_->lastBoundaryPower());
+    if (hasOutflow_) {  // the serial run's exact sums of the step, over every rank's
+      const OutflowStep& out = sim_->lastOutflow();
+      outflow_.particles += static_cast<long>(world_.sum(static_cast<std::int64_t>(out.particles)));
+      outflow_.mass += world_.sum(out.mass);
+      outflow_.energy += world_.sum(out.energy);
+    }
     time_ = end;
     ++stepIndex_;
-    // The halo stays valid while no particle has moved half the margin since the partition.
+    // The halo stays valid while no particle has moved half the margin since the partition and
+    // none has left through an outflow side (an own particle in another rank's halo, or a halo
+    // one: the halos are sent again).
     const ParticleSet<Dim>& p = sim_->particles();
-    double moved2 = 0.0;
+    double moved2 = p.size() < before ? std::numeric_limits<double>::infinity() : 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (sim_->counts(i))
-        moved2 = std::max(moved2, (p.position[i] - anchor_[static_cast<std::size_t>(p.id[i])]).squaredNorm());
+        moved2 = std::max(moved2, periodicSquaredDistance(p.position[i], anchor_[static_cast<std::size_t>(p.id[i])]));
     repartitionDue_ = world_.max(moved2) > 0.25 * margin_ * margin_;
   }
 
  private:
   SimulationSetup<Dim> setup() const { return setup_; }  // a copy for each local Simulation
+
+  // |a - b|^2, the nearest image across periodic axes (a particle that wrapped has not moved far).
+  double periodicSquaredDistance(const Vec<Dim>& a, const Vec<Dim>& b) const {
+    Vec<Dim> d = a - b;
+    for (int k = 0; k < Dim; ++k)
+      if (setup_.domain.periodic[k]) {
+        const double period = setup_.domain.max[k] - setup_.domain.min[k];
+        d[k] -= period * std::round(d[k] / period);
+      }
+    return d.squaredNorm();
+  }
 
   // The whole state on rank 0, as the serial run hands its function objects (id order); an
   // empty one on the others. Every rank must call it.
@@ -369,6 +390,7 @@ class ParallelRun {
         weight[i] = parallel::balanceWeight(decomposition_, static_cast<int>(own_.kind[i]), hasFluid_);
       boxes_ = parallel::rcbBoxes(world_, positionsXyz(own_), weight, world_.size(), boxes_.outerMin(),
                                   boxes_.outerMax(), decomposition_.rcbTolerance());
+      boxes_.setPeriodic(in_.start.periodic);
       migrate();
       after = loadImbalance();
       ++rebalances_;
@@ -473,6 +495,9 @@ class ParallelRun {
     t.deltaT = runTime_->deltaT();
     t.boundaryWork = boundaryWork_;
     t.initialEnergy = initialEnergy_;
+    t.outflowParticles = outflow_.particles;
+    t.outflowMass = outflow_.mass;
+    t.outflowEnergy = outflow_.energy;
     writer_.write(metadata_, t, runTime_->writeName(t.value), runTime_->writeSettings(),
                   runTime_->control().purgeWrite);
   }
@@ -509,7 +534,8 @@ class ParallelRun {
   Tait eos_{1000.0, 7.0, 1.0};
   double h_ = 0.0, haloRadius_ = 0.0;
   RestStep rest_;
-  bool withGhosts_ = false, moving_ = false, hasFluid_ = false;
+  bool withGhosts_ = false, moving_ = false, hasFluid_ = false, hasOutflow_ = false;
+  OutflowCount outflow_;  // of all ranks, since the case started
   Vec<Dim> gravity_ = Vec<Dim>::Zero();
   double time_;
   long stepIndex_;

@@ -90,6 +90,13 @@ struct OutflowCount {
   double energy = 0.0;  // their mechanical energy as they left (J; per metre of width in 2D)
 };
 
+// What left through outflow sides in one step, exactly summed so that a parallel run merges the
+// ranks' into the serial run's bits (doc/parallel.md section 2.4).
+struct OutflowStep {
+  long particles = 0;
+  ExactSum mass, energy;
+};
+
 template <int Dim>
 class Simulation {
  public:
@@ -336,8 +343,10 @@ class Simulation {
 
   double time() const { return time_; }
   long stepIndex() const { return stepIndex_; }
-  // Fluid that left through an outflow side since the start of the case (restored on restart).
+  // Fluid that left through an outflow side since the start of the case (restored on restart),
+  // and in the last step (counted particles only).
   const OutflowCount& outflow() const { return outflow_; }
+  const OutflowStep& lastOutflow() const { return lastOutflow_; }
   // Fluid particles put back in front of a wall since the run started (boundary.noPenetration).
   long particlesPutBack() const { return putBack_; }
   void setOutflow(const OutflowCount& count) { outflow_ = count; }
@@ -421,20 +430,23 @@ class Simulation {
     const std::size_t n = particles_.size();
     std::vector<std::uint32_t> keep;
     keep.reserve(n);
-    ExactSum leaving;  // exact: the energy carried out does not depend on the memory order
+    lastOutflow_ = {};  // exact sums: what is carried out does not depend on the memory order
     for (std::size_t i = 0; i < n; ++i) {
       if (particles_.kind[i] == Kind::fluid && setup_.domain.leftThroughOutflow(particles_.position[i])) {
-        ++outflow_.particles;
-        outflow_.mass += particles_.mass[i];
-        leaving.add(mechanicalEnergy<Dim>(particles_.mass[i], particles_.position[i],
-                                          particles_.velocity[i], particles_.density[i], eos_,
-                                          gravity_));
+        if (!counts(i)) continue;  // a parallel run's halo: gone here too, counted by its rank
+        ++lastOutflow_.particles;
+        lastOutflow_.mass.add(particles_.mass[i]);
+        lastOutflow_.energy.add(mechanicalEnergy<Dim>(particles_.mass[i], particles_.position[i],
+                                                      particles_.velocity[i], particles_.density[i],
+                                                      eos_, gravity_));
       } else {
         keep.push_back(static_cast<std::uint32_t>(i));
       }
     }
     if (keep.size() == n) return;
-    outflow_.energy += leaving.value();
+    outflow_.particles += lastOutflow_.particles;
+    outflow_.mass += lastOutflow_.mass.value();
+    outflow_.energy += lastOutflow_.energy.value();
     particles_.reorder(keep);
     permuteCounted(keep);
     const auto select = [&](auto& values) {
@@ -495,6 +507,7 @@ class Simulation {
   std::vector<double> filtered_;
   SavedState previous_;
   OutflowCount outflow_;
+  OutflowStep lastOutflow_;
   long putBack_ = 0;
   BoundaryPower<Dim> boundaryPower_{setup_.models, particles_.kind};  // inactive: no moving ones
   double boundaryWork_ = 0.0;

@@ -26,6 +26,7 @@
 #include "solver/balanceFile.h"
 #include "solver/caseInput.h"
 #include "solver/caseState.h"
+#include "solver/energyBookkeeping.h"
 #include "solver/runTime.h"
 #include "solver/simulation.h"
 #include "solver/timeWriter.h"
@@ -185,8 +186,6 @@ class ParallelRun {
   }
 
   int run() {
-    const FluidEnergy startEnergy = energy();
-    initialEnergy_ = in_.startTime.initialEnergy.value_or(startEnergy.mechanical());
     RunTime runTime(in_.caseDir, in_.control, in_.controlDictStamp, time_, stepIndex_, rest_,
                     [this] {
                       write();
@@ -195,6 +194,19 @@ class ParallelRun {
     runTime.combineSignalsWith([this](int signal) { return static_cast<int>(world_.max(signal)); });
     runTime_ = &runTime;
     startName_ = runTime.timeName();
+    // energy.dat and the growth check as in a serial run: rank 0 writes, every rank checks the
+    // same exactly merged energies.
+    EnergyBookkeeping<Dim> energy({[this](const ParticleSet<Dim>& own) { return energyOf(own); },
+                                   [this]() -> const ParticleSet<Dim>& {
+                                     collectOwn();
+                                     return own_;
+                                   },
+                                   setup_.domain, gravity_, floorOfAll(),
+                                   {in_.caseDir, parallel::processorDirectory(in_.caseDir, 0)},
+                                   world_.rank() == 0},
+                                  runTime, in_.caseDir, in_.startTime);
+    energy_ = &energy;
+    energy.begin(timeState());
     const std::int64_t particles = world_.sum(static_cast<std::int64_t>(own_.size()));
     log::info("Parallel: {} ranks, {} particles ({} on this rank, the most {}), halo {:.4g} m "
               "({} passes of the support and skin a step)",
@@ -228,6 +240,14 @@ class ParallelRun {
         break;
       }
       if (runTime.writeTime()) {
+        if (const std::string grew = energy.beforeWrite(timeState()); !grew.empty()) {
+          if (world_.rank() == 0)
+            fmt::print(stderr, "sphFoam: numerical breakdown at t = {} (step {}): {}; last good "
+                               "state in the last written time\n",
+                       runTime.value(), runTime.timeIndex(), grew);
+          exitCode = exitCode::breakdown;
+          break;
+        }
         write();
         progress(runTime, wallStart, runTime.timeIndex() - stepsAtWrite);
         stepsAtWrite = runTime.timeIndex();
@@ -236,6 +256,7 @@ class ParallelRun {
     }
     if (exitCode == exitCode::ok) exitCode = runTime.exitStatus();
     writer_.finish();
+    energy.end();
     if (world_.rank() == 0) in_.functions.end();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -257,6 +278,7 @@ class ParallelRun {
       log::info("Rebalanced {} times (imbalance over {}; postProcessing/balance)", rebalances_,
                 decomposition_.rebalanceImbalance);
     runTime_ = nullptr;
+    energy_ = nullptr;
     return exitCode;
   }
 
@@ -470,13 +492,38 @@ class ParallelRun {
     return n;
   }
 
-  FluidEnergy energy() const {
-    const FluidEnergySums sums = fluidEnergySums(own_, eos_, gravity_);
+  // The fluid's energy over every rank's own particles (own: this rank's), the serial run's bits.
+  FluidEnergy energyOf(const ParticleSet<Dim>& own) const {
+    const FluidEnergySums sums = fluidEnergySums(own, eos_, gravity_);
     return sums.value([&](const ExactSum& s) { return world_.sum(s); },
                       [&](long n) { return static_cast<long>(world_.sum(static_cast<std::int64_t>(n))); });
   }
 
-  // This rank's particles as processor<rank>/<time>/, with the boxes of all.
+  // The lowest fixed boundary particle of all ranks along gravity (only its height counts:
+  // EnergyGrowthCheck), or the domain's floor.
+  Vec<Dim> floorOfAll() const {
+    const auto mine = lowestFixedBoundary(own_, gravity_);
+    const double lowest = -std::numeric_limits<double>::infinity();
+    const double level = world_.max(mine ? gravity_.dot(*mine) : lowest);
+    if (level == lowest || gravity_.squaredNorm() == 0.0) return domainFloor(setup_.domain, gravity_);
+    return gravity_ * (level / gravity_.squaredNorm());
+  }
+
+  TimeState timeState() const {
+    TimeState t;
+    t.value = runTime_->value();
+    t.index = runTime_->timeIndex();
+    t.deltaT = runTime_->deltaT();
+    t.boundaryWork = boundaryWork_;
+    t.initialEnergy = energy_->initialEnergy();
+    t.outflowParticles = outflow_.particles;
+    t.outflowMass = outflow_.mass;
+    t.outflowEnergy = outflow_.energy;
+    return t;
+  }
+
+  // This rank's particles as processor<rank>/<time>/, with the boxes of all; the energy row
+  // first (a time directory on disk always has its row).
   void write() {
     collectOwn();
     io::fillParticleData(own_, [&](double rho) { return eos_.pressure(rho); }, metadata_);
@@ -489,15 +536,8 @@ class ParallelRun {
     metadata_.time = runTime_->value();
     metadata_.subdomain = world_.rank();
     metadata_.subdomainBoxes = boxes_.boxes();
-    TimeState t;
-    t.value = runTime_->value();
-    t.index = runTime_->timeIndex();
-    t.deltaT = runTime_->deltaT();
-    t.boundaryWork = boundaryWork_;
-    t.initialEnergy = initialEnergy_;
-    t.outflowParticles = outflow_.particles;
-    t.outflowMass = outflow_.mass;
-    t.outflowEnergy = outflow_.energy;
+    const TimeState t = timeState();
+    energy_->atWrite(own_, t);
     writer_.write(metadata_, t, runTime_->writeName(t.value), runTime_->writeSettings(),
                   runTime_->control().purgeWrite);
   }
@@ -513,7 +553,7 @@ class ParallelRun {
     rhoLo = world_.min(rhoLo);
     rhoHi = world_.max(rhoHi);
     v2 = world_.max(v2);
-    const FluidEnergy e = energy();
+    const FluidEnergy e = energyOf(own_);
     const std::int64_t particles = world_.sum(static_cast<std::int64_t>(own_.size()));
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -540,7 +580,6 @@ class ParallelRun {
   double time_;
   long stepIndex_;
   double boundaryWork_;
-  double initialEnergy_ = 0.0;
   std::string broken_;  // what the last step broke on this rank ("" if sound)
   double haloReceived_ = 0.0;  // halo particles received by this rank, all steps
   long partitions_ = 0;        // repartitions (migration and new halos) of this run
@@ -556,6 +595,7 @@ class ParallelRun {
   io::ParticleFileData metadata_;  // the field data; particle arrays refilled at writes
   io::ParticleFileData whole_;     // rank 0: every rank's particles, for the function objects
   RunTime* runTime_ = nullptr;     // while run() runs
+  EnergyBookkeeping<Dim>* energy_ = nullptr;  // while run() runs
 };
 
 }  // namespace

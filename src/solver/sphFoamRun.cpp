@@ -61,7 +61,7 @@ class TimeLoop {
                    runFunctionObjects(true);
                  }),
         writer_(in_.caseDir),
-        energy_(sim_, runTime_, in_.caseDir, in_.startTime),
+        energy_(EnergyBookkeeping<Dim>::of(sim_, in_.caseDir), runTime_, in_.caseDir, in_.startTime),
         diagnosis_(sim_, runTime_, in_.caseDir, in_.caseDir / in_.startName / "particles.vtp"),
         metadata_(in_.start) {  // keeps the field data; particle arrays are refilled at writes
     sim_.setOutflow({in_.startTime.outflowParticles, in_.startTime.outflowMass,

@@ -35,8 +35,8 @@ inline RunResult runParallel(const Case& c, int ranks) {
                   c.dir() / "log.sphFoam.parallel", c.dir() / "err.sphFoam.parallel");
 }
 
-// Every time directory of serial after `from`, particles and clock, in joined (reconstructed);
-// compared as bytes, reported without them (a file is a megabyte).
+// Every time directory of serial after `from`, particles and clock, in joined (reconstructed),
+// and energy.dat; compared as bytes, reported without them (a file is a megabyte).
 inline void expectSameTimes(const Case& serial, const Case& joined, double from, const std::string& what) {
   int compared = 0;
   for (const auto& t : serial.times()) {
@@ -48,6 +48,9 @@ inline void expectSameTimes(const Case& serial, const Case& joined, double from,
         << what << ": uniform/time of " << t.name;
   }
   EXPECT_GT(compared, 0) << what;
+  const fs::path energy = fs::path("postProcessing") / "energy" / serial.times().front().name / "energy.dat";
+  EXPECT_TRUE(readText(joined.dir() / energy) == readText(serial.dir() / energy))
+      << what << ": " << energy.string() << " differs from the serial run's";
 }
 
 // start (a case before its run) decomposed n_x x n_y x n_z, run on that many ranks and

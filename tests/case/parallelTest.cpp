@@ -178,6 +178,30 @@ TEST(Parallel, RebalancingKeepsTheLoadEvenAndTheSerialRunsBits) {
   expectSameTimes(serial, c, 0.0, "3 ranks rebalanced, restarted at 0.2 s");
 }
 
+// energy.dat and its growth check (doc/parallel.md 2.4): the wet bed at dx = 0.01 m without
+// viscosity gains energy from 0.5 s on (Breakdown.EnergyGrowthIsDiagnosed); with the limit at
+// 0.4% the run on 2 ranks stops where the serial one stops, exit code 2 and the growth named,
+// with the serial run's energy.dat (the failed time's row last) and its written times.
+TEST(Parallel, EnergyGrowthStopsTheRunWhereTheSerialRunStops) {
+  Case serial("wetDamBreak", "parallel_energyGrowth_serial");
+  serial.set("system/preProcessDict", "dx", "0.01");
+  serial.runUntil(1.0, 0.02);
+  serial.set("system/controlDict", "functions", "{}");
+  serial.set("system/controlDict", "maxEnergyGrowth", "0.004");
+  serial.set("system/sphSchemes", "viscosity.model", "none");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case c(serial, "parallel_energyGrowth");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 2);
+  decompose(c, {2, 1, 1});
+  const RunResult r = runParallel(c, 2);
+  EXPECT_EQ(r.exitCode, 2) << r.errors;
+  EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
+  EXPECT_NE(r.errors.find("the water's energy grew by"), std::string::npos) << r.errors;
+  ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
+  EXPECT_EQ(c.times().back().name, serial.times().back().name);
+  expectSameTimes(serial, c, 0.0, "2 ranks, energy growth");
+}
+
 // The function objects run on rank 0 on the state of all ranks, where they are due: the wet
 // bed's waveFront at every write and probes at every step write the serial run's files.
 TEST(Parallel, FunctionObjectsWriteWhatTheSerialRunWrites) {

@@ -42,6 +42,7 @@ if(SPHFOAM_MPI)
   endif()
 endif()
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms IOCore IOXML
+  IOParallelXML
   IOGeometry IOImage ImagingCore FiltersCore FiltersGeneral FiltersModeling FiltersSources)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -120,6 +120,7 @@ sph_case_test(meshBodyTest meshBodyTest.cpp)
 if(SPHFOAM_MPI)
   sph_case_test(parallelTest parallelTest.cpp)
   target_compile_definitions(parallelTest PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  target_link_libraries(parallelTest PRIVATE VTK::IOParallelXML)  # ParaView's reader of .pvtp
   add_dependencies(parallelTest decomposePar reconstructPar)
   # Every 2D tutorial, periodic axes and outflow sides under -parallel.
   sph_case_test(parallelTutorialsTest parallelTutorialsTest.cpp)

@@ -20,6 +20,7 @@
 #include "core/dictionary.h"
 #include "core/errors.h"
 #include "io/particleFile.h"
+#include "io/particlePolyData.h"
 #include "io/polyDataWriter.h"
 
 namespace sph::io {
@@ -87,8 +88,8 @@ void checkSizes(const std::filesystem::path& file, const ParticleFileData& data)
 
 }  // namespace
 
-void writeParticles(const std::filesystem::path& file, const ParticleFileData& data,
-                    const WriteOptions& options) {
+vtkSmartPointer<vtkPolyData> particlePolyData(const std::filesystem::path& file,
+                                              const ParticleFileData& data) {
   checkSizes(file, data);
 
   const auto n = static_cast<vtkIdType>(data.size());
@@ -161,7 +162,12 @@ void writeParticles(const std::filesystem::path& file, const ParticleFileData& d
         boxes->SetComponent(static_cast<vtkIdType>(b), c, data.subdomainBoxes[b][c]);
     fieldData->AddArray(boxes);
   }
+  return polyData;
+}
 
+void writeParticles(const std::filesystem::path& file, const ParticleFileData& data,
+                    const WriteOptions& options) {
+  const vtkSmartPointer<vtkPolyData> polyData = particlePolyData(file, data);
   PolyDataFormat format;
   format.encoding = options.binary ? PolyDataEncoding::appended : PolyDataEncoding::ascii;
   format.compressed = options.compressed;

@@ -110,19 +110,21 @@ std::vector<TimeDirectory> listTimeDirectories(const fs::path& caseDir) {
   return result;
 }
 
-void writeCollection(const fs::path& dir, const std::string& fileName,
-                     const std::string& collectionName) {
+namespace {
+
+// A .pvd of the files (relative to dir) at their times, in time order.
+void writeCollectionOf(const fs::path& dir, std::vector<std::pair<TimeDirectory, std::string>> files,
+                       const std::string& collectionName) {
+  std::stable_sort(files.begin(), files.end(),
+                   [](const auto& a, const auto& b) { return a.first.value < b.first.value; });
   std::string text =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
-  for (const TimeDirectory& time : listTimeDirectories(dir)) {
-    std::error_code ec;
-    if (!fs::is_regular_file(dir / time.name / fileName, ec)) continue;
+  for (const auto& [time, file] : files) {
     // 17 digits: ParaView's time is then exactly the solver's time.
-    text +=
-        fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}/{}\"/>\n",
-                    time.value, time.name, fileName);
+    text += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                        time.value, file);
   }
   text +=
       "  </Collection>\n"
@@ -130,8 +132,35 @@ void writeCollection(const fs::path& dir, const std::string& fileName,
   writeFileAtomically(dir / collectionName, text);
 }
 
+// <time>/<fileName> of every time under dir that holds one.
+std::vector<std::pair<TimeDirectory, std::string>> filesOfTimes(const fs::path& dir, const std::string& fileName,
+                                                                const std::string& prefix = "") {
+  std::vector<std::pair<TimeDirectory, std::string>> files;
+  std::error_code ec;
+  if (!prefix.empty() && !fs::is_directory(dir / prefix, ec)) return files;
+  for (const TimeDirectory& time : listTimeDirectories(prefix.empty() ? dir : dir / prefix)) {
+    const std::string file = (prefix.empty() ? "" : prefix + "/") + time.name + "/" + fileName;
+    if (fs::is_regular_file(dir / file, ec)) files.emplace_back(time, file);
+  }
+  return files;
+}
+
+}  // namespace
+
+void writeCollection(const fs::path& dir, const std::string& fileName,
+                     const std::string& collectionName) {
+  writeCollectionOf(dir, filesOfTimes(dir, fileName), collectionName);
+}
+
 void writePvd(const fs::path& caseDir) {
-  writeCollection(caseDir, "particles.vtp", "particles.pvd");
+  auto files = filesOfTimes(caseDir, "particles.vtp");
+  for (auto& summary : filesOfTimes(caseDir, "particles.pvtp", "processors")) {
+    const bool reconstructed = std::any_of(files.begin(), files.end(), [&](const auto& f) {
+      return f.first.value == summary.first.value;
+    });
+    if (!reconstructed) files.push_back(std::move(summary));
+  }
+  writeCollectionOf(caseDir, std::move(files), "particles.pvd");
 }
 
 void writeFileAtomically(const fs::path& file, const std::string& text) {

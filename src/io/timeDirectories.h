@@ -27,7 +27,9 @@ std::vector<TimeDirectory> listTimeDirectories(const std::filesystem::path& case
 void writeCollection(const std::filesystem::path& dir, const std::string& fileName,
                      const std::string& collectionName);
 
-// The case's particles.pvd: writeCollection(caseDir, "particles.vtp", "particles.pvd").
+// The case's particles.pvd: every <time>/particles.vtp, and for a decomposed case's times not
+// reconstructed, processors/<time>/particles.pvtp (particleSummary.h), so that ParaView opens
+// the case as one over all its times.
 void writePvd(const std::filesystem::path& caseDir);
 
 // Crash-safe creation of a directory: files are written into "<final>.tmp/", commit() renames

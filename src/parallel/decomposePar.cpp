@@ -96,6 +96,7 @@ void decomposePar(const fs::path& caseDir, const DecomposeOptions& options) {
     // Everything read and checked: only now does the old decomposition go.
     if (!removed) {
       for (const fs::path& dir : existing) fs::remove_all(dir);
+      fs::remove_all(caseDir / "processors");  // the old decomposition's .pvtp summaries
       removed = true;
     }
     subdomains = static_cast<int>(boxes.size());

@@ -17,6 +17,8 @@
 #include "core/errors.h"
 #include "core/log.h"
 #include "io/particleConversion.h"
+#include "io/particleSummary.h"
+#include "io/timeDirectories.h"
 #include "models/energy.h"
 #include "parallel/communicator.h"
 #include "parallel/decomposeParDict.h"
@@ -256,6 +258,7 @@ class ParallelRun {
     }
     if (exitCode == exitCode::ok) exitCode = runTime.exitStatus();
     writer_.finish();
+    if (world_.rank() == 0) listSummaries();
     energy.end();
     if (world_.rank() == 0) in_.functions.end();
     const double wall =
@@ -538,8 +541,25 @@ class ParallelRun {
     metadata_.subdomainBoxes = boxes_.boxes();
     const TimeState t = timeState();
     energy_->atWrite(own_, t);
-    writer_.write(metadata_, t, runTime_->writeName(t.value), runTime_->writeSettings(),
-                  runTime_->control().purgeWrite);
+    std::string name = runTime_->writeName(t.value);
+    if (world_.rank() == 0) io::writeParticleSummary(in_.caseDir, name, world_.size(), metadata_);
+    writer_.write(metadata_, t, name, runTime_->writeSettings(), runTime_->control().purgeWrite);
+    if (world_.rank() == 0) listSummaries(name);
+  }
+
+  // Rank 0: the case's particles.pvd, every summary listed (ParaView opens the case as one),
+  // the summaries of times purged from processor0 (purgeWrite) removed; `writing` is being
+  // written and stays.
+  void listSummaries(const std::string& writing = "") const {
+    const fs::path summaries = in_.caseDir / "processors";
+    std::error_code missing;
+    for (const io::TimeDirectory& t :
+         fs::is_directory(summaries, missing) ? io::listTimeDirectories(summaries) : std::vector<io::TimeDirectory>{}) {
+      std::error_code ec;
+      if (t.name != writing && !fs::exists(parallel::processorDirectory(in_.caseDir, 0) / t.name, ec))
+        fs::remove_all(summaries / t.name, ec);
+    }
+    io::writePvd(in_.caseDir);
   }
 
   void progress(const RunTime& runTime, std::chrono::steady_clock::time_point wallStart, long steps) const {

@@ -10,8 +10,14 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
 
 #include "caseRunner.h"
+#include "io/timeDirectories.h"
 #include "parallelCase.h"
 
 namespace sph::test {
@@ -200,6 +206,47 @@ TEST(Parallel, EnergyGrowthStopsTheRunWhereTheSerialRunStops) {
   ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
   EXPECT_EQ(c.times().back().name, serial.times().back().name);
   expectSameTimes(serial, c, 0.0, "2 ranks, energy growth");
+}
+
+// ParaView opens a decomposed case as one (doc/parallel.md 2.5): the case's particles.pvd lists
+// processors/<time>/particles.pvtp for every time written in parallel; VTK's parallel reader
+// (ParaView's) reads each as the serial run's particles of that time; purgeWrite purges them
+// with the processors' times; after reconstructPar the list names the joined files.
+TEST(Parallel, ParaViewOpensTheDecomposedCaseAsOne) {
+  Case serial = wetBed("parallel_pvtp_serial");
+  serial.set("system/controlDict", "purgeWrite", "3");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case c(serial, "parallel_pvtp");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  decompose(c, {3, 1, 1});
+  ASSERT_EQ(runParallel(c, 3).exitCode, 0);
+  const std::string pvd = readText(c.dir() / "particles.pvd");
+  EXPECT_NE(pvd.find("file=\"0/particles.vtp\""), std::string::npos) << pvd;
+  int summaries = 0;
+  for (const auto& t : io::listTimeDirectories(c.dir() / "processors")) {
+    ++summaries;
+    EXPECT_NE(pvd.find(fmt::format("file=\"processors/{}/particles.pvtp\"", t.name)), std::string::npos) << pvd;
+    vtkNew<vtkXMLPPolyDataReader> reader;
+    reader->SetFileName((c.dir() / "processors" / t.name / "particles.pvtp").c_str());
+    reader->Update();
+    vtkPolyData* joined = reader->GetOutput();
+    const io::ParticleFileData expected = serial.particles(t.name);
+    ASSERT_EQ(joined->GetNumberOfPoints(), static_cast<vtkIdType>(expected.size())) << t.name;
+    vtkDataArray* id = joined->GetPointData()->GetArray("id");  // ids below 2^53: exact as doubles
+    auto* density = vtkDoubleArray::SafeDownCast(joined->GetPointData()->GetArray("density"));
+    ASSERT_TRUE(id && density && joined->GetPointData()->GetArray("referencePosition")) << t.name;
+    std::map<std::int64_t, double> byId;
+    for (vtkIdType i = 0; i < joined->GetNumberOfPoints(); ++i) byId[static_cast<std::int64_t>(id->GetComponent(i, 0))] = density->GetValue(i);
+    ASSERT_EQ(byId.size(), expected.size()) << t.name << ": an id twice";
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      ASSERT_EQ(byId[expected.id[i]], expected.density[i]) << t.name << ", particle " << expected.id[i];
+  }
+  EXPECT_EQ(summaries, 3);  // purgeWrite 3: the last three times
+  EXPECT_TRUE(fs::exists(c.dir() / "processors" / "0.05"));
+  ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
+  const std::string joinedPvd = readText(c.dir() / "particles.pvd");
+  EXPECT_EQ(joinedPvd.find(".pvtp"), std::string::npos) << joinedPvd;
+  EXPECT_NE(joinedPvd.find("file=\"0.05/particles.vtp\""), std::string::npos) << joinedPvd;
 }
 
 // The function objects run on rank 0 on the state of all ranks, where they are due: the wet

@@ -153,7 +153,7 @@ after"
     makeRun() {
         mkdir -p "$1/system" "$1/constant/geometry" "$1/0" "$1/0.05" "$1/1e-3" "$1/0.1.tmp" \
             "$1/0.2.failed" "$1/postProcessing/probes/0" "$1/notes" "$1/mine.old" "$1/processor0/0" \
-            "$1/processor12/0.05"
+            "$1/processor12/0.05" "$1/processors/0.05"
         touch "$1/system/controlDict" "$1/constant/fluidProperties" "$1/constant/geometry/a.stl" \
             "$1/0/particles.vtp" "$1/0.05/particles.vtp" "$1/log.sphFoam" "$1/log.preProcess" \
             "$1/particles.pvd" "$1/particles.pvd.tmp" "$1/README.md" "$1/notes/n" \
@@ -163,7 +163,7 @@ after"
         assertExists "$1/system/controlDict" "$1/constant/fluidProperties" \
             "$1/constant/geometry/a.stl" "$1/README.md" "$1/notes/n" "$1/mine.old" "$1/Allrun"
         assertMissing "$1/0" "$1/0.05" "$1/1e-3" "$1/0.1.tmp" "$1/0.2.failed" "$1/postProcessing" \
-            "$1/processor0" "$1/processor12" \
+            "$1/processor0" "$1/processor12" "$1/processors" \
             "$1/log.sphFoam" "$1/log.preProcess" "$1/particles.pvd" "$1/particles.pvd.tmp" \
             "$1/constant/geometry/a.vtp" "$1/constant/geometry/b.vtp.tmp"
     }

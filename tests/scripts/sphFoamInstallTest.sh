@@ -94,7 +94,7 @@ section "every Python module the repository's scripts import is in the package l
 for module in $(cd "$src" && git ls-files '*.py' 2> /dev/null | xargs -r grep -hoE '^\s*(import|from)\s+[A-Za-z_]+' |
         awk '{print $2}' | sort -u); do
     case $module in
-        os | sys | pathlib | re | subprocess) ;;  # the standard library
+        os | sys | pathlib | re | subprocess | math) ;;  # the standard library
         vtk) grep -q python3-vtk9 "$root/bin/sphFoamInstall" || fail "vtk: python3-vtk9 not installed" ;;
         numpy) grep -q python3-numpy "$root/bin/sphFoamInstall" || fail "numpy: python3-numpy not installed" ;;
         paraview) ;;  # optional: sphFoamView.py runs in ParaView's own Python (scripts.sphFoamView)

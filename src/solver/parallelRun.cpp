@@ -119,6 +119,17 @@ std::optional<std::string> firstError(const parallel::Communicator& world, const
   return std::string(reinterpret_cast<const char*>(message.data()), message.size());
 }
 
+// How many passes over neighbours a step makes, each reading what the one before computed:
+// each evaluation of the time scheme its interaction, and before it mDBC's boundary densities
+// (read from the water at the ghost nodes); then the put-back of noPenetration and the Shepard
+// filter. An owned particle's step reads particles that many supports and skins away
+// (doc/parallel.md 2.4).
+int haloPasses(const ModelSettings& models) {
+  const int perEvaluation = 1 + (models.boundary == BoundaryModel::mDBC ? 1 : 0);
+  return Simulation<2>::Integrator::evaluationsPerStep * perEvaluation + (models.noPenetration ? 1 : 0) +
+         (models.shepard ? 1 : 0);
+}
+
 // What -parallel does not run yet, as the one-line error naming the entry (doc/parallel.md 2.4).
 void refuseWhatIsNotParallelYet(const CaseInput& in, const fs::path& caseDir) {
   const std::string schemes = (caseDir / "system" / "sphSchemes").string();
@@ -127,7 +138,6 @@ void refuseWhatIsNotParallelYet(const CaseInput& in, const fs::path& caseDir) {
                                  "the case serially (reconstructPar first)",
                                  where, what));
   };
-  if (in.models.boundary == BoundaryModel::mDBC) refuse(schemes, "boundary.model: mDBC");
   if (in.models.turbulence == TurbulenceModel::sps) refuse(schemes, "turbulence.model: sps");
   if (in.models.shifting == ShiftingModel::fickian) refuse(schemes, "shifting.model: fickian");
 }
@@ -170,8 +180,13 @@ class ParallelRun {
     h_ = start.smoothingLength();
     rest_ = {h_, eos_.c0, start.viscousStepLimit()};
     // Every pass over neighbours within a step reaches a support plus the skin further.
-    const int passes = Simulation<Dim>::Integrator::evaluationsPerStep + (in_.models.shepard ? 1 : 0);
-    haloRadius_ = passes * (2.0 * h_ + start.neighbourList().skin());
+    passes_ = haloPasses(in_.models);
+    haloRadius_ = passes_ * (2.0 * h_ + start.neighbourList().skin());
+    if (in_.models.boundary == BoundaryModel::mDBC) {  // each evaluation reads the water at ghost nodes
+      double ghost = 0.0;
+      for (const Vec<Dim>& g : own_.ghostOffset) ghost = std::max(ghost, g.norm());
+      haloRadius_ += Simulation<Dim>::Integrator::evaluationsPerStep * world_.max(ghost);
+    }
     margin_ = start.neighbourList().skin();
     std::int64_t maxId = 0;
     for (std::int64_t id : own_.id) maxId = std::max(maxId, id);
@@ -213,8 +228,7 @@ class ParallelRun {
     log::info("Parallel: {} ranks, {} particles ({} on this rank, the most {}), halo {:.4g} m "
               "({} passes of the support and skin a step)",
               world_.size(), particles, own_.size(),
-              static_cast<long>(world_.max(static_cast<double>(own_.size()))), haloRadius_,
-              Simulation<Dim>::Integrator::evaluationsPerStep + (in_.models.shepard ? 1 : 0));
+              static_cast<long>(world_.max(static_cast<double>(own_.size()))), haloRadius_, passes_);
     runFunctionObjectsAtStart();
     log::info("Starting time loop at t = {} (step {})\n", runTime.value(), runTime.timeIndex());
     const auto wallStart = std::chrono::steady_clock::now();
@@ -593,6 +607,7 @@ class ParallelRun {
   std::optional<Simulation<Dim>> sim_;  // own particles and the halo, from one partition to the next
   Tait eos_{1000.0, 7.0, 1.0};
   double h_ = 0.0, haloRadius_ = 0.0;
+  int passes_ = 0;  // passes over neighbours a step (haloPasses)
   RestStep rest_;
   bool withGhosts_ = false, moving_ = false, hasFluid_ = false, hasOutflow_ = false;
   OutflowCount outflow_;  // of all ranks, since the case started

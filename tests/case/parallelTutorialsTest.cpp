@@ -52,6 +52,25 @@ TEST(ParallelTutorials, PeriodicPoiseuilleFlowOnTwoAndFourRanks) {
     expectParallelRunIsSerial(p.start, p.serial, n, "parallel_periodic");
 }
 
+// mDBC (wallImpact2D on lattice walls with free slip, Fourtakas diffusion and the penetration
+// control: its validation's best setting) on 3 ranks: the halo covers each evaluation's pass
+// for the boundary densities, read from the water at the ghost nodes (doc/parallel.md 2.4).
+TEST(ParallelTutorials, MdbcWallImpactOnThreeRanks) {
+  Case serial("wallImpact2D", "parallel_mdbc_serial");
+  serial.set("system/preProcessDict", "domain", "{min: [-0.04, 0, -0.04], max: [3.24, 0, 3.0]}");
+  serial.set("system/preProcessDict", "walls.tank",
+             "{type: box, min: [0, 0, 0], max: [3.22, 0, 1.8], open: [zMax], layout: lattice, "
+             "layers: 3}");
+  serial.set("system/sphSchemes", "boundary", "{model: mDBC, slip: free, penetrationBeta: 2}");
+  serial.set("system/sphSchemes", "densityDiffusion", "{model: fourtakas, delta: 0.1}");
+  serial.runUntil(0.1, 0.05);
+  serial.set("system/controlDict", "functions", "{}");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case start(serial, "parallel_mdbc_start");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  expectParallelRunIsSerial(start, serial, {3, 1, 1}, "parallel_mdbc");
+}
+
 // The wet bed with the far end of its tank open and outflow at xMax and zMin: the still layer
 // runs off the bed at once, 10-40 particles by 0.3 s (outflowTest.cpp). On 3 ranks, stopped at
 // 0.2 s and started again: the serial run's particles and its outflow bookkeeping, bit for bit.

@@ -42,11 +42,14 @@ class SpsTurbulence {
   SpsTurbulence(KernelType kernel, double h, SpsCoefficients c) : kernel_(kernel), h_(h), c_(c) {}
 
   // Adds the SPS stress's acceleration to the fluid particles' rates at the packed state.
+  // counted (or nullptr: all): the particles whose eddy viscosity maxEddyViscosity() takes (a
+  // parallel run's own, not its halo's).
   void operator()(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
-                  const NeighbourList<Dim>& list, Rates<Dim>& rates) {
+                  const NeighbourList<Dim>& list, Rates<Dim>& rates,
+                  const std::uint8_t* counted = nullptr) {
     withKernelType<Dim>(kernel_, [&]<typename Kernel>() {
       const Kernel kernel(h_);
-      stress(kernel, state, kind, list);
+      stress(kernel, state, kind, list, counted);
       addDivergence(kernel, state, kind, list, rates);
     });
   }
@@ -80,7 +83,8 @@ class SpsTurbulence {
 
   template <typename Kernel>
   void stress(const Kernel& kernel, const std::vector<PairState<Dim>>& state,
-              const std::vector<Kind>& kind, const NeighbourList<Dim>& list) {
+              const std::vector<Kind>& kind, const NeighbourList<Dim>& list,
+              const std::uint8_t* counted) {
     const long n = static_cast<long>(state.size());
     gradient_.resize(state.size());
     stress_.resize(state.size());
@@ -99,7 +103,7 @@ class SpsTurbulence {
           g.noalias() -= (pj.mass / pj.density * F) * (vij * xij.transpose());
         }
         stress_[i] = stressOverRho(g, c_) / pi.density;
-        maxNuT = std::max(maxNuT, eddyViscosity(g, c_));
+        if (!counted || counted[i]) maxNuT = std::max(maxNuT, eddyViscosity(g, c_));
       } else {
         stress_[i].setZero();
       }

@@ -120,26 +120,17 @@ std::optional<std::string> firstError(const parallel::Communicator& world, const
 }
 
 // How many passes over neighbours a step makes, each reading what the one before computed:
-// each evaluation of the time scheme its interaction, and before it mDBC's boundary densities
-// (read from the water at the ghost nodes); then the put-back of noPenetration and the Shepard
+// each evaluation of the time scheme its interaction (SPS: the stress, then its divergence),
+// and before it mDBC's boundary densities (read from the water at the ghost nodes); particle
+// shifting's concentration gradient; then the put-back of noPenetration and the Shepard
 // filter. An owned particle's step reads particles that many supports and skins away
 // (doc/parallel.md 2.4).
 int haloPasses(const ModelSettings& models) {
-  const int perEvaluation = 1 + (models.boundary == BoundaryModel::mDBC ? 1 : 0);
-  return Simulation<2>::Integrator::evaluationsPerStep * perEvaluation + (models.noPenetration ? 1 : 0) +
+  const int perEvaluation = 1 + (models.boundary == BoundaryModel::mDBC ? 1 : 0) +
+                            (models.turbulence == TurbulenceModel::sps ? 1 : 0);
+  return Simulation<2>::Integrator::evaluationsPerStep * perEvaluation +
+         (models.shifting == ShiftingModel::fickian ? 1 : 0) + (models.noPenetration ? 1 : 0) +
          (models.shepard ? 1 : 0);
-}
-
-// What -parallel does not run yet, as the one-line error naming the entry (doc/parallel.md 2.4).
-void refuseWhatIsNotParallelYet(const CaseInput& in, const fs::path& caseDir) {
-  const std::string schemes = (caseDir / "system" / "sphSchemes").string();
-  const auto refuse = [&](const std::string& where, const std::string& what) {
-    throw InputError(fmt::format("{}: {}: not run in parallel yet (doc/parallel.md section 2.4); run "
-                                 "the case serially (reconstructPar first)",
-                                 where, what));
-  };
-  if (in.models.turbulence == TurbulenceModel::sps) refuse(schemes, "turbulence.model: sps");
-  if (in.models.shifting == ShiftingModel::fickian) refuse(schemes, "shifting.model: fickian");
 }
 
 // The bodies with moving particles on any rank.
@@ -654,7 +645,6 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
           "(decomposePar -force) or run mpirun -np {}",
           (processorDir / in->startName / "particles.vtp").string(), in->start.subdomain, boxes,
           world.rank(), world.size(), world.size(), boxes));
-    refuseWhatIsNotParallelYet(*in, caseDir);
     decomposition = parallel::readDecomposeParDict(caseDir, in->start.dimension);
     in->control.runTimeModifiable = false;  // every rank must run the same settings
   } catch (const std::exception& e) {

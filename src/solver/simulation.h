@@ -480,7 +480,7 @@ class Simulation {
     packState(x, v, rho, particles_, eos_, state_);
     if (mdbc_) (*mdbc_)(state_, particles_, poses, neighbours_, setup_.domain, eos_);
     rates_(state_, particles_.kind, neighbours_, coefficients_, gravity_, rates);
-    if (sps_) (*sps_)(state_, particles_.kind, neighbours_, rates);
+    if (sps_) (*sps_)(state_, particles_.kind, neighbours_, rates, counted());
     if (mdbc_) {
       for (std::size_t i = 0; i < particles_.size(); ++i)
         if (isBoundary(particles_.kind[i])) rates.densityRate[i] = 0.0;

@@ -348,9 +348,6 @@ TEST(Parallel, BadInputIsOneLineAndChangesNoFile) {
   refused(2, {"no processor0 for rank 0 of 2", "decomposePar"});
   decompose(c, {2, 1, 1});
   refused(3, {"holds subdomain 0 of 2, but this is rank 0 of mpirun -np 3"});
-  c.set("system/sphSchemes", "turbulence", "{model: sps}");
-  refused(2, {"sphSchemes: turbulence.model: sps: not run in parallel yet"});
-  c.set("system/sphSchemes", "turbulence", "{model: none}");
   c.set("system/controlDict", "functions", "{gauge: {type: probes, probeLocations: [[30, 0, 0.1]]}}");
   refused(2, {"probe point (30 0 0.1) is outside the domain"});
   c.set("system/controlDict", "functions", "{}");

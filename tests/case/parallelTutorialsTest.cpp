@@ -71,6 +71,28 @@ TEST(ParallelTutorials, MdbcWallImpactOnThreeRanks) {
   expectParallelRunIsSerial(start, serial, {3, 1, 1}, "parallel_mdbc");
 }
 
+// SPS turbulence (with laminar viscosity, as Dalrymple & Rogers 2006 run it: its stress and
+// divergence passes, its eddy viscosity in the time step over the owned particles only) and
+// particle shifting, each on the wet bed on 3 ranks.
+TEST(ParallelTutorials, SpsTurbulenceAndParticleShiftingOnThreeRanks) {
+  for (const std::string model : {"sps", "shifting"}) {
+    Case serial("wetDamBreak", "parallel_" + model + "_serial");
+    serial.runUntil(0.05, 0.025);
+    serial.set("system/controlDict", "functions", "{}");
+    if (model == "sps") {
+      serial.set("constant/fluidProperties", "nu", "1.0e-6");
+      serial.set("system/sphSchemes", "viscosity", "{model: laminar}");
+      serial.set("system/sphSchemes", "turbulence", "{model: sps}");
+    } else {
+      serial.set("system/sphSchemes", "shifting", "{model: fickian}");
+    }
+    ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+    Case start(serial, "parallel_" + model + "_start");
+    ASSERT_EQ(serial.run("sphFoam").exitCode, 0) << model;
+    expectParallelRunIsSerial(start, serial, {3, 1, 1}, "parallel_" + model);
+  }
+}
+
 // The wet bed with the far end of its tank open and outflow at xMax and zMin: the still layer
 // runs off the bed at once, 10-40 particles by 0.3 s (outflowTest.cpp). On 3 ranks, stopped at
 // 0.2 s and started again: the serial run's particles and its outflow bookkeeping, bit for bit.

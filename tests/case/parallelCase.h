@@ -2,6 +2,7 @@
 // Helpers of the tests of sphFoam -parallel (doc/parallel.md section 2.4): decompose a case, run
 // it under mpirun, compare its reconstructed times with a serial run's.
 #include <array>
+#include <functional>
 #include <string>
 
 #include <fmt/format.h>
@@ -51,6 +52,24 @@ inline void expectSameTimes(const Case& serial, const Case& joined, double from,
   const fs::path energy = fs::path("postProcessing") / "energy" / serial.times().front().name / "energy.dat";
   EXPECT_TRUE(readText(joined.dir() / energy) == readText(serial.dir() / energy))
       << what << ": " << energy.string() << " differs from the serial run's";
+}
+
+// A tutorial shortened to endTime, written twice, set up by configure (dictionary entries, before
+// preProcess): its serial run, and its start (before the run) for copies.
+struct Prepared {
+  Case serial, start;
+};
+
+inline Prepared prepare(const std::string& tutorial, double endTime, const std::string& prefix,
+                        const std::function<void(const Case&)>& configure = {}) {
+  Case serial(tutorial, prefix + "_serial");
+  serial.runUntil(endTime, endTime / 2);
+  if (configure) configure(serial);
+  EXPECT_EQ(serial.run("preProcess").exitCode, 0) << tutorial;
+  Case start(serial, prefix + "_start");
+  const RunResult r = serial.run("sphFoam");
+  EXPECT_EQ(r.exitCode, 0) << tutorial << ": " << r.errors;
+  return {std::move(serial), std::move(start)};
 }
 
 // start (a case before its run) decomposed n_x x n_y x n_z, run on that many ranks and

@@ -11,15 +11,12 @@
 namespace sph::test {
 
 TEST(ParallelDamBreak3D, EqualsTheSerialRunBitForBitOnTwoAndFourRanks) {
-  Case serial("damBreak3D", "parallel_damBreak3D_serial");
-  serial.set("system/preProcessDict", "dx", "0.04");
-  serial.runUntil(0.1, 0.05);
-  serial.set("system/controlDict", "functions", "{}");
-  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
-  Case start(serial, "parallel_damBreak3D_start");
-  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  const Prepared p = prepare("damBreak3D", 0.1, "parallel_damBreak3D", [](const Case& c) {
+    c.set("system/preProcessDict", "dx", "0.04");
+    c.set("system/controlDict", "functions", "{}");
+  });
   for (const std::array<int, 3> n : {std::array{2, 1, 1}, {2, 2, 1}})
-    expectParallelRunIsSerial(start, serial, n, "parallel_damBreak3D");
+    expectParallelRunIsSerial(p.start, p.serial, n, "parallel_damBreak3D");
 }
 
 }  // namespace sph::test

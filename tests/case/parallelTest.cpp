@@ -6,7 +6,6 @@
 // objects write the serial run's files. What it does not run yet, and a decomposition that does
 // not fit mpirun's ranks, are one line and no file changed.
 #include <map>
-#include <sstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -113,24 +112,14 @@ TEST(Parallel, RestartsEqualTheSerialRunOnTheSameOrAnotherNumberOfRanks) {
 
 namespace {
 
-// The rows of postProcessing/balance/<start>/balance.dat: time, step, imbalance, rebalanced,
-// imbalance after.
-std::vector<std::array<double, 5>> balanceRows(const Case& c, const std::string& start) {
-  std::vector<std::array<double, 5>> rows;
-  std::istringstream in(readText(c.dir() / "postProcessing" / "balance" / start / "balance.dat"));
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::array<double, 5> row{};
-    std::istringstream fields(line);
-    for (double& v : row) fields >> v;
-    rows.push_back(row);
-  }
-  return rows;
+// postProcessing/balance/<start>/balance.dat: Time step imbalance rebalanced imbalanceAfter.
+DataTable balance(const Case& c, const std::string& start) {
+  return readDataTable(c.dir() / "postProcessing" / "balance" / start / "balance.dat");
 }
 
-double largestImbalance(const std::vector<std::array<double, 5>>& rows) {
+double largestImbalance(const DataTable& rows) {
   double most = 0.0;
-  for (const auto& r : rows) most = std::max(most, r[2]);
+  for (std::size_t k = 0; k < rows.rows.size(); ++k) most = std::max(most, rows.value(k, "imbalance"));
   return most;
 }
 
@@ -153,10 +142,11 @@ TEST(Parallel, RebalancingKeepsTheLoadEvenAndTheSerialRunsBits) {
   Case fixed(start, "parallel_rebalance_none");
   decomposeWith(fixed, rcb + "  method: none\n");
   ASSERT_EQ(runParallel(fixed, 3).exitCode, 0);
-  const auto drifting = balanceRows(fixed, "0");
-  ASSERT_FALSE(drifting.empty());
+  const DataTable drifting = balance(fixed, "0");
+  ASSERT_FALSE(drifting.rows.empty());
   EXPECT_GT(largestImbalance(drifting), 1.2);
-  for (const auto& r : drifting) EXPECT_EQ(r[3], 0.0) << "rebalanced at " << r[0];
+  for (std::size_t k = 0; k < drifting.rows.size(); ++k)
+    EXPECT_EQ(drifting.value(k, "rebalanced"), 0.0) << "rebalanced at " << drifting.text(k, "Time");
 
   Case c(start, "parallel_rebalance");
   decomposeWith(c, rcb + "  imbalance: 1.02\n");
@@ -167,16 +157,16 @@ TEST(Parallel, RebalancingKeepsTheLoadEvenAndTheSerialRunsBits) {
   ASSERT_EQ(again.exitCode, 0) << again.errors;
   int rebalances = 0;
   for (const std::string& from : {"0", "0.2"}) {
-    const auto rows = balanceRows(c, from);
-    ASSERT_FALSE(rows.empty()) << from;
+    const DataTable rows = balance(c, from);
+    ASSERT_FALSE(rows.rows.empty()) << from;
     // Checked at each repartition (a few steps apart), the load drifts past the threshold by at
     // most what it gains between two: under 0.011 in the run without rebalancing, at 1.2.
     EXPECT_LT(largestImbalance(rows), 1.03) << "from " << from;
-    for (const auto& r : rows) {
-      if (r[3] == 0.0) continue;
+    for (std::size_t k = 0; k < rows.rows.size(); ++k) {
+      if (rows.value(k, "rebalanced") == 0.0) continue;
       ++rebalances;
-      EXPECT_GT(r[2], 1.02) << "rebalanced at " << r[0] << " below the threshold";
-      EXPECT_LE(r[4], 1.01) << "Zoltan's boxes at " << r[0] << " beyond its tolerance";
+      EXPECT_GT(rows.value(k, "imbalance"), 1.02) << "rebalanced at " << rows.text(k, "Time") << " below the threshold";
+      EXPECT_LE(rows.value(k, "imbalanceAfter"), 1.01) << "Zoltan's boxes at " << rows.text(k, "Time") << " beyond its tolerance";
     }
   }
   EXPECT_GE(rebalances, 5);

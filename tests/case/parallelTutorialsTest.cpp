@@ -14,24 +14,6 @@
 
 namespace sph::test {
 
-namespace {
-
-// The tutorial shortened to endTime, written twice; its serial run, and the start for copies.
-struct Prepared {
-  Case serial, start;
-};
-
-Prepared prepare(const std::string& tutorial, double endTime, const std::string& prefix) {
-  Case serial(tutorial, prefix + "_serial");
-  serial.runUntil(endTime, endTime / 2);
-  EXPECT_EQ(serial.run("preProcess").exitCode, 0) << tutorial;
-  Case start(serial, prefix + "_start");
-  const RunResult r = serial.run("sphFoam");
-  EXPECT_EQ(r.exitCode, 0) << tutorial << ": " << r.errors;
-  return {std::move(serial), std::move(start)};
-}
-
-}  // namespace
 
 TEST(ParallelTutorials, EveryTwoDimensionalTutorialRunsAsItsSerialRunOnThreeRanks) {
   for (const std::string tutorial :
@@ -56,19 +38,16 @@ TEST(ParallelTutorials, PeriodicPoiseuilleFlowOnTwoAndFourRanks) {
 // control: its validation's best setting) on 3 ranks: the halo covers each evaluation's pass
 // for the boundary densities, read from the water at the ghost nodes (doc/parallel.md 2.4).
 TEST(ParallelTutorials, MdbcWallImpactOnThreeRanks) {
-  Case serial("wallImpact2D", "parallel_mdbc_serial");
-  serial.set("system/preProcessDict", "domain", "{min: [-0.04, 0, -0.04], max: [3.24, 0, 3.0]}");
-  serial.set("system/preProcessDict", "walls.tank",
-             "{type: box, min: [0, 0, 0], max: [3.22, 0, 1.8], open: [zMax], layout: lattice, "
-             "layers: 3}");
-  serial.set("system/sphSchemes", "boundary", "{model: mDBC, slip: free, penetrationBeta: 2}");
-  serial.set("system/sphSchemes", "densityDiffusion", "{model: fourtakas, delta: 0.1}");
-  serial.runUntil(0.1, 0.05);
-  serial.set("system/controlDict", "functions", "{}");
-  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
-  Case start(serial, "parallel_mdbc_start");
-  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
-  expectParallelRunIsSerial(start, serial, {3, 1, 1}, "parallel_mdbc");
+  const Prepared p = prepare("wallImpact2D", 0.1, "parallel_mdbc", [](const Case& c) {
+    c.set("system/preProcessDict", "domain", "{min: [-0.04, 0, -0.04], max: [3.24, 0, 3.0]}");
+    c.set("system/preProcessDict", "walls.tank",
+          "{type: box, min: [0, 0, 0], max: [3.22, 0, 1.8], open: [zMax], layout: lattice, "
+          "layers: 3}");
+    c.set("system/sphSchemes", "boundary", "{model: mDBC, slip: free, penetrationBeta: 2}");
+    c.set("system/sphSchemes", "densityDiffusion", "{model: fourtakas, delta: 0.1}");
+    c.set("system/controlDict", "functions", "{}");
+  });
+  expectParallelRunIsSerial(p.start, p.serial, {3, 1, 1}, "parallel_mdbc");
 }
 
 // SPS turbulence (with laminar viscosity, as Dalrymple & Rogers 2006 run it: its stress and
@@ -76,20 +55,17 @@ TEST(ParallelTutorials, MdbcWallImpactOnThreeRanks) {
 // particle shifting, each on the wet bed on 3 ranks.
 TEST(ParallelTutorials, SpsTurbulenceAndParticleShiftingOnThreeRanks) {
   for (const std::string model : {"sps", "shifting"}) {
-    Case serial("wetDamBreak", "parallel_" + model + "_serial");
-    serial.runUntil(0.05, 0.025);
-    serial.set("system/controlDict", "functions", "{}");
-    if (model == "sps") {
-      serial.set("constant/fluidProperties", "nu", "1.0e-6");
-      serial.set("system/sphSchemes", "viscosity", "{model: laminar}");
-      serial.set("system/sphSchemes", "turbulence", "{model: sps}");
-    } else {
-      serial.set("system/sphSchemes", "shifting", "{model: fickian}");
-    }
-    ASSERT_EQ(serial.run("preProcess").exitCode, 0);
-    Case start(serial, "parallel_" + model + "_start");
-    ASSERT_EQ(serial.run("sphFoam").exitCode, 0) << model;
-    expectParallelRunIsSerial(start, serial, {3, 1, 1}, "parallel_" + model);
+    const Prepared p = prepare("wetDamBreak", 0.05, "parallel_" + model, [&](const Case& c) {
+      c.set("system/controlDict", "functions", "{}");
+      if (model == "sps") {
+        c.set("constant/fluidProperties", "nu", "1.0e-6");
+        c.set("system/sphSchemes", "viscosity", "{model: laminar}");
+        c.set("system/sphSchemes", "turbulence", "{model: sps}");
+      } else {
+        c.set("system/sphSchemes", "shifting", "{model: fickian}");
+      }
+    });
+    expectParallelRunIsSerial(p.start, p.serial, {3, 1, 1}, "parallel_" + model);
   }
 }
 

@@ -40,7 +40,7 @@ TimeStepLimits timeStepLimits(const Rates<Dim>& rates, const std::vector<PairSta
 }
 
 // The particle that sets the step (smallest limit; ties by id, so the answer does not depend on
-// memory order), for diagnostics when the step collapses.
+// memory order), for diagnostics when the step collapses; counted as in timeStepLimits.
 struct StepLimiter {
   std::size_t index = 0;
   bool byForce = false;  // the force criterion, else the acoustic one
@@ -49,9 +49,11 @@ struct StepLimiter {
 
 template <int Dim>
 StepLimiter stepLimiter(const Rates<Dim>& rates, const std::vector<PairState<Dim>>& state,
-                        const Kind* kind, const std::int64_t* id, double h) {
+                        const Kind* kind, const std::int64_t* id, double h,
+                        const std::uint8_t* counted = nullptr) {
   StepLimiter worst;
   for (std::size_t i = 0; i < state.size(); ++i) {
+    if (counted && !counted[i]) continue;
     const double a = rates.acceleration[i].norm();
     const double force = kind[i] == Kind::fluid && a > 0.0
                              ? std::sqrt(h / a)

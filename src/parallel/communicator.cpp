@@ -43,6 +43,12 @@ double Communicator::max(double x) const {
   return y;
 }
 
+std::int64_t Communicator::min(std::int64_t x) const {
+  std::int64_t y = x;
+  MPI_Allreduce(&x, &y, 1, MPI_INT64_T, MPI_MIN, MPI_COMM_WORLD);
+  return y;
+}
+
 std::int64_t Communicator::sum(std::int64_t x) const {
   std::int64_t y = x;
   MPI_Allreduce(&x, &y, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);

@@ -28,6 +28,7 @@ class Communicator {
 
   double min(double x) const;
   double max(double x) const;
+  std::int64_t min(std::int64_t x) const;
   std::int64_t sum(std::int64_t x) const;
   // The exact sum of every rank's partial sum, rounded once: the same bits on every rank, and
   // those of one ExactSum over all the terms in any order (the serial run's).

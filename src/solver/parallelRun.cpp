@@ -26,6 +26,7 @@
 #include "parallel/rcbBoxes.h"
 #include "parallel/subdomainBoxes.h"
 #include "solver/balanceFile.h"
+#include "solver/breakdownEvidence.h"
 #include "solver/caseInput.h"
 #include "solver/caseState.h"
 #include "solver/energyBookkeeping.h"
@@ -108,7 +109,7 @@ std::vector<io::Vec3> positionsXyz(const ParticleSet<Dim>& p) {
 // The message of the lowest rank whose `mine` is not empty, on rank 0 (the others get "" but
 // know that one failed); nullopt where none did. Every rank must call it.
 std::optional<std::string> firstError(const parallel::Communicator& world, const std::string& mine) {
-  const int first = static_cast<int>(world.min(mine.empty() ? world.size() : world.rank()));
+  const int first = static_cast<int>(world.min(static_cast<std::int64_t>(mine.empty() ? world.size() : world.rank())));
   if (first == world.size()) return std::nullopt;
   std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(world.size()));
   if (world.rank() == first)
@@ -140,11 +141,13 @@ std::vector<bool> movingBodiesOfAll(const io::ParticleFileData& start, const par
   return moves;
 }
 
-// A function object's error that every rank knows of (firstError): rank 0 reports it, as a
-// serial run's, and the others end quietly.
-struct FunctionObjectFailed {
+// An error that every rank knows of (firstError: a function object's, a start state that is not
+// sound): rank 0 reports it, as a serial run's, and the others end quietly.
+struct ErrorOfAllRanks {
   std::string message;  // rank 0's; "" on the others
 };
+
+constexpr std::int64_t noParticle = std::numeric_limits<std::int64_t>::max();  // firstBrokenId's none
 
 template <int Dim>
 class ParallelRun {
@@ -166,6 +169,12 @@ class ParallelRun {
     // The start state as the serial run's Simulation makes it (boundaries placed from the
     // motions where the file holds no reference positions).
     Simulation<Dim> start(setup(), io::toParticleSet<Dim>(in_.start), time_, stepIndex_);
+    // A broken start state is bad input, as in a serial run, named by the rank holding the
+    // broken particle of the smallest id.
+    if (const std::int64_t broken = world_.min(start.firstBrokenId()); broken != noParticle) {
+      const std::string mine = start.breakdownOf(broken);
+      throw ErrorOfAllRanks{firstError(world_, mine.empty() ? "" : unsoundStart(world_.rank(), mine)).value_or("")};
+    }
     own_ = start.particles();
     eos_ = start.equationOfState();
     h_ = start.smoothingLength();
@@ -230,29 +239,20 @@ class ParallelRun {
     while (runTime.loop()) {
       const std::int64_t now = world_.sum(static_cast<std::int64_t>(ownCount()));
       if (!runTime.advance(*this)) {  // the same on every rank: the limits are reduced
-        if (world_.rank() == 0)
-          fmt::print(stderr, "sphFoam: numerical breakdown at t = {}: the stable time step "
-                             "collapsed below {:.4g} s\n",
-                     runTime.value(), runTime.deltaTFloor());
-        exitCode = exitCode::breakdown;
+        const auto [evidence, holder] = evidenceOfAll();
+        const std::string what = collapsedStep(evidence, runTime, h_);
+        if (runTime.timeIndex() == firstStep) throw ErrorOfAllRanks{unsoundStart(holder, what)};
+        exitCode = breakdownInStep(what);
         break;
       }
       particleSteps += static_cast<double>(now);
-      if (const auto broken = firstError(world_, broken_)) {
-        if (world_.rank() == 0)
-          fmt::print(stderr, "sphFoam: numerical breakdown at t = {} (step {}): {}; last good state "
-                             "in the last written time\n",
-                     runTime.value(), runTime.timeIndex(), *broken);
-        exitCode = exitCode::breakdown;
+      if (const std::int64_t broken = world_.min(sim_->firstBrokenId()); broken != noParticle) {
+        exitCode = breakdownInStep(firstError(world_, sim_->breakdownOf(broken)).value_or(""));
         break;
       }
       if (runTime.writeTime()) {
         if (const std::string grew = energy.beforeWrite(timeState()); !grew.empty()) {
-          if (world_.rank() == 0)
-            fmt::print(stderr, "sphFoam: numerical breakdown at t = {} (step {}): {}; last good "
-                               "state in the last written time\n",
-                       runTime.value(), runTime.timeIndex(), grew);
-          exitCode = exitCode::breakdown;
+          exitCode = stopAtBreakdown(grew, runTime.lastWrittenTime());
           break;
         }
         write();
@@ -305,8 +305,9 @@ class ParallelRun {
 
   void advance(double dt, double end) {
     const std::size_t before = sim_->particles().size();
+    previous_ = {time_, stepIndex_, boundaryWork_};
     sim_->advance(dt, end);
-    broken_ = sim_->breakdown();
+    stepped_ = true;
     if (moving_) boundaryWork_ += dt * world_.sum(sim_->lastBoundaryPower());
     if (hasOutflow_) {  // the serial run's exact sums of the step, over every rank's
       const OutflowStep& out = sim_->lastOutflow();
@@ -390,19 +391,83 @@ class ParallelRun {
     }
     if (const auto e = firstError(world_, error)) {
       writer_.finish();
-      throw FunctionObjectFailed{*e};
+      throw ErrorOfAllRanks{*e};
     }
   }
 
   // This rank's own particles as they are now (the local set's counted ones).
   void collectOwn() {
-    if (!sim_) return;
-    const ParticleSet<Dim>& p = sim_->particles();
+    if (sim_) own_ = countedOf(sim_->particles());
+  }
+
+  // The counted particles of a set in the local set's memory order (its own, or its state
+  // before the step).
+  ParticleSet<Dim> countedOf(ParticleSet<Dim> p) const {
     std::vector<std::uint32_t> mine;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (sim_->counts(i)) mine.push_back(static_cast<std::uint32_t>(i));
-    own_ = p;
-    own_.reorder(mine);
+    p.reorder(mine);
+    return p;
+  }
+
+  // "<processor dir>/<start>/particles.vtp: the start state is not sound: ..." (the serial
+  // run's line) for the rank that holds the particle.
+  std::string unsoundStart(int rank, const std::string& what) const {
+    return fmt::format("{}: the start state is not sound: {}",
+                       (parallel::processorDirectory(in_.caseDir, rank) / in_.startName / "particles.vtp").string(),
+                       what);
+  }
+
+  // The breakdown diagnosis's evidence over every rank's own particles (the serial run's) and
+  // the rank that holds the particle limiting the step. Every rank must call it.
+  std::pair<BreakdownEvidence, int> evidenceOfAll() const {
+    const BreakdownEvidence mine = evidenceOf(*sim_);
+    BreakdownEvidence all;
+    all.fluidParticles = static_cast<long>(world_.sum(static_cast<std::int64_t>(mine.fluidParticles)));
+    all.closePairs = static_cast<long>(world_.sum(static_cast<std::int64_t>(mine.closePairs)));
+    all.maxFluidSpeed = world_.max(mine.maxFluidSpeed);
+    all.maxBoundarySpeed = world_.max(mine.maxBoundarySpeed);
+    all.limit = world_.min(mine.limit);
+    all.id = world_.min(mine.limit == all.limit ? mine.id : noParticle);
+    const bool holds = mine.limit == all.limit && mine.id == all.id;
+    const double none = -std::numeric_limits<double>::infinity();
+    all.byForce = world_.max(holds && mine.byForce ? 1.0 : 0.0) > 0.0;
+    all.fluid = world_.max(holds && mine.fluid ? 1.0 : 0.0) > 0.0;
+    all.acceleration = world_.max(holds ? mine.acceleration : none);
+    for (std::size_t k = 0; k < 3; ++k) all.position[k] = world_.max(holds ? mine.position[k] : none);
+    const int holder = static_cast<int>(world_.min(static_cast<std::int64_t>(holds ? world_.rank() : world_.size())));
+    return {all, holder};
+  }
+
+  // A step that broke the state or could not be taken, as in a serial run (sphFoamRun.cpp):
+  // the state before it becomes a written time (each rank its own particles), then
+  // stopAtBreakdown. Every rank must call it; `what` is rank 0's.
+  int breakdownInStep(const std::string& what) {
+    if (runTime_->lastWrittenTime() != previous_.time) {
+      TimeState good = timeState();
+      good.value = previous_.time;
+      good.index = previous_.index;
+      good.boundaryWork = previous_.boundaryWork;
+      write(stepped_ ? countedOf(sim_->previousState()) : ownBeforeRepartition_, good);
+    }
+    return stopAtBreakdown(what, previous_.time);
+  }
+
+  // The broken state, every rank's, to <case>/<time>.failed/ (one file to open) and the serial
+  // run's line with its likely cause, from rank 0. Every rank must call it.
+  int stopAtBreakdown(const std::string& what, double goodTime) {
+    writer_.finish();
+    const BreakdownEvidence evidence = evidenceOfAll().first;
+    const io::ParticleFileData& broken = gatherAll();
+    onRankZero([&] {
+      const TimeState now = timeState();
+      const fs::path failed = writeFailedState(in_.caseDir, broken, now, runTime_->writeSettings());
+      fmt::print(stderr, "{}",
+                 breakdownLine(now, what, io::timeName(goodTime, runTime_->control().timePrecision),
+                               failed.filename().string(),
+                               likelyCause(evidence, *runTime_, setup_.models, eos_.c0)));
+    });
+    return exitCode::breakdown;
   }
 
   // Each particle to the rank whose box owns it, the boxes drawn anew where the load has
@@ -445,8 +510,11 @@ class ParallelRun {
     std::fill(counted.begin(), counted.begin() + static_cast<long>(own_.size()), 1);
     for (std::size_t i = 0; i < own_.size(); ++i)
       anchor_[static_cast<std::size_t>(own_.id[i])] = own_.position[i];
+    // The last good state of a breakdown in the next step, which the new set will not hold.
+    if (sim_ && stepped_) ownBeforeRepartition_ = countedOf(sim_->previousState());
     sim_.emplace(setup(), std::move(local), time_, stepIndex_);
     sim_->countOnly(std::move(counted));
+    stepped_ = false;
     repartitionDue_ = false;
   }
 
@@ -534,18 +602,21 @@ class ParallelRun {
   // first (a time directory on disk always has its row).
   void write() {
     collectOwn();
-    io::fillParticleData(own_, [&](double rho) { return eos_.pressure(rho); }, metadata_);
+    write(own_, timeState());
+  }
+
+  void write(const ParticleSet<Dim>& own, const TimeState& t) {
+    io::fillParticleData(own, [&](double rho) { return eos_.pressure(rho); }, metadata_);
     if (moving_ && metadata_.referencePosition.empty()) {  // as the serial run writes them
-      const auto order = own_.idOrder();
+      const auto order = own.idOrder();
       metadata_.referencePosition.resize(order.size());
       for (std::size_t k = 0; k < order.size(); ++k)
-        metadata_.referencePosition[k] = toXyz<Dim>(own_.referencePosition[order[k]]);
+        metadata_.referencePosition[k] = toXyz<Dim>(own.referencePosition[order[k]]);
     }
-    metadata_.time = runTime_->value();
+    metadata_.time = t.value;
     metadata_.subdomain = world_.rank();
     metadata_.subdomainBoxes = boxes_.boxes();
-    const TimeState t = timeState();
-    energy_->atWrite(own_, t);
+    energy_->atWrite(own, t);
     std::string name = runTime_->writeName(t.value);
     if (world_.rank() == 0) io::writeParticleSummary(in_.caseDir, name, world_.size(), metadata_);
     writer_.write(metadata_, t, name, runTime_->writeSettings(), runTime_->control().purgeWrite);
@@ -606,7 +677,13 @@ class ParallelRun {
   double time_;
   long stepIndex_;
   double boundaryWork_;
-  std::string broken_;  // what the last step broke on this rank ("" if sound)
+  struct StepStart {
+    double time = 0.0;
+    long index = 0;
+    double boundaryWork = 0.0;
+  } previous_;                              // of the last step
+  bool stepped_ = false;                    // sim_ has taken a step (holds the state before it)
+  ParticleSet<Dim> ownBeforeRepartition_;  // own particles before the step before sim_ was built
   double haloReceived_ = 0.0;  // halo particles received by this rank, all steps
   long partitions_ = 0;        // repartitions (migration and new halos) of this run
   long rebalances_ = 0;        // of them, with new boxes
@@ -682,7 +759,7 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
   try {
     if (in->start.dimension == 2) return ParallelRun<2>(std::move(*in), decomposition, world).run();
     return ParallelRun<3>(std::move(*in), decomposition, world).run();
-  } catch (const FunctionObjectFailed& failed) {
+  } catch (const ErrorOfAllRanks& failed) {
     if (world.rank() == 0) throw InputError(failed.message);
     return exitCode::badInput;
   } catch (const std::exception& e) {

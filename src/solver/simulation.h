@@ -233,50 +233,43 @@ class Simulation {
   }
 
   // "" if the state is sound, else what broke: non-finite values, density outside the limits,
-  // a fluid particle outside the domain.
-  std::string breakdown() const {
-    const double lo = setup_.models.densityMin * eos_.rho0,
-                 hi = setup_.models.densityMax * eos_.rho0;
-    const auto what = [&](std::size_t i) -> int {  // 0: sound
-      if (!counts(i)) return 0;  // a parallel run's halo: its own rank checks it
-      const double rho = particles_.density[i];
-      if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
-          !std::isfinite(rho)) {
-        return 1;
-      }
-      // Under mDBC a boundary particle's density is the water's, extrapolated: the water's own
-      // densities are the state, and the limits apply to them.
-      if ((rho < lo || rho > hi) && !(mdbc_ && isBoundary(particles_.kind[i]))) return 2;
-      if (particles_.kind[i] == Kind::fluid && !setup_.domain.contains(particles_.position[i])) {
-        return 3;
-      }
-      return 0;
-    };
-    // In parallel (it runs every step); the broken particle reported is the one with the
-    // smallest id, so the message does not depend on memory order or threads.
+  // a fluid particle outside the domain. The particle reported is the broken one with the
+  // smallest id, so the message depends on neither memory order nor threads (nor ranks).
+  std::string breakdown() const { return breakdownOf(firstBrokenId()); }
+
+  // The smallest id among the broken particles this set counts; the largest id value if none.
+  std::int64_t firstBrokenId() const {
     std::int64_t first = std::numeric_limits<std::int64_t>::max();
     const long n = static_cast<long>(particles_.size());
-#pragma omp parallel for reduction(min : first) schedule(static)
+#pragma omp parallel for reduction(min : first) schedule(static)  // it runs every step
     for (long i = 0; i < n; ++i) {
-      if (what(static_cast<std::size_t>(i)) != 0) first = std::min(first, particles_.id[i]);
+      if (brokenCause(static_cast<std::size_t>(i)) != 0) first = std::min(first, particles_.id[i]);
     }
-    if (first == std::numeric_limits<std::int64_t>::max()) return "";
-    const std::size_t i = static_cast<std::size_t>(
-        std::find(particles_.id.begin(), particles_.id.end(), first) - particles_.id.begin());
-    switch (what(i)) {
-      case 1: return fmt::format("non-finite state of particle id {}", first);
+    return first;
+  }
+
+  // What broke at the particle of that id ("" if it is not here or sound).
+  std::string breakdownOf(std::int64_t id) const {
+    const auto at = std::find(particles_.id.begin(), particles_.id.end(), id);
+    if (at == particles_.id.end()) return "";
+    const auto i = static_cast<std::size_t>(at - particles_.id.begin());
+    switch (brokenCause(i)) {
+      case 0: return "";
+      case 1: return fmt::format("non-finite state of particle id {}", id);
       case 2:
         return fmt::format(
             "density {:.6g} of particle id {} outside [{:.6g}, {:.6g}] kg/m^3 "
             "(densityLimits in system/sphSchemes)",
-            particles_.density[i], first, lo, hi);
-      default: return fmt::format("fluid particle id {} left the domain", first);
+            particles_.density[i], id, setup_.models.densityMin * eos_.rho0,
+            setup_.models.densityMax * eos_.rho0);
+      default: return fmt::format("fluid particle id {} left the domain", id);
     }
   }
 
   // The particle that limits the time step at the last evaluate().
   StepLimiter stepLimiter() const {
-    return sph::stepLimiter(ratesNow_, state_, particles_.kind.data(), particles_.id.data(), h_);
+    return sph::stepLimiter(ratesNow_, state_, particles_.kind.data(), particles_.id.data(), h_,
+                            counted());
   }
   double acceleration(std::size_t i) const { return ratesNow_.acceleration[i].norm(); }
 
@@ -314,15 +307,16 @@ class Simulation {
     }
     return particles_.size() ? static_cast<double>(pairs) / static_cast<double>(particles_.size()) : 0.0;
   }
-  // Pairs of fluid particles closer than `distance` (below the support), each counted once: a
-  // continuum has none, many mean clumped particles (doc/design.md section 4.3).
+  // Pairs of fluid particles closer than `distance` (below the support), each counted once,
+  // from the side of the smaller id (in parallel: by the rank that owns it): a continuum has
+  // none, many mean clumped particles (doc/design.md section 4.3).
   long fluidPairsCloserThan(double distance) const {
     long pairs = 0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-      if (particles_.kind[i] != Kind::fluid) continue;
+      if (particles_.kind[i] != Kind::fluid || !counts(i)) continue;
       for (const std::uint32_t* e = neighbours_.begin(i); e != neighbours_.end(i); ++e) {
         const std::uint32_t j = NeighbourList<Dim>::index(*e);
-        if (j <= i || particles_.kind[j] != Kind::fluid) continue;
+        if (particles_.id[j] <= particles_.id[i] || particles_.kind[j] != Kind::fluid) continue;
         const Vec<Dim> xij = particles_.position[i] - (particles_.position[j] + neighbours_.shift(*e));
         if (xij.squaredNorm() < distance * distance) ++pairs;
       }
@@ -389,12 +383,37 @@ class Simulation {
 
   const std::uint8_t* counted() const { return counted_.empty() ? nullptr : counted_.data(); }
 
-  // counted_ follows the particles when they are reordered (or some dropped).
-  void permuteCounted(const std::vector<std::uint32_t>& order) {
-    if (counted_.empty()) return;
-    std::vector<std::uint8_t> counted(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) counted[k] = counted_[order[k]];
-    counted_.swap(counted);
+  // 0: sound; 1: non-finite; 2: density outside the limits; 3: fluid outside the domain.
+  int brokenCause(std::size_t i) const {
+    if (!counts(i)) return 0;  // a parallel run's halo: its own rank checks it
+    const double rho = particles_.density[i];
+    if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
+        !std::isfinite(rho)) {
+      return 1;
+    }
+    // Under mDBC a boundary particle's density is the water's, extrapolated: the water's own
+    // densities are the state, and the limits apply to them.
+    const double lo = setup_.models.densityMin * eos_.rho0, hi = setup_.models.densityMax * eos_.rho0;
+    if ((rho < lo || rho > hi) && !(mdbc_ && isBoundary(particles_.kind[i]))) return 2;
+    if (particles_.kind[i] == Kind::fluid && !setup_.domain.contains(particles_.position[i])) return 3;
+    return 0;
+  }
+
+  // counted_ and the saved state before the step follow the particles when they are reordered
+  // or some dropped (order: the old index of each one kept). Without the saved state's, a
+  // breakdown after a reordering evaluation wrote the last good state's values to other ids.
+  void followReorder(const std::vector<std::uint32_t>& order) {
+    const auto select = [&](auto& values) {
+      if (values.empty()) return;  // counted_ in a serial run; previous_ before the first step
+      std::remove_reference_t<decltype(values)> kept(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k) kept[k] = values[order[k]];
+      values.swap(kept);
+    };
+    select(counted_);
+    select(previous_.position);
+    select(previous_.velocity);
+    select(previous_.density);
+    select(previous_.referencePosition);
   }
 
   bool periodic() const {
@@ -448,16 +467,7 @@ class Simulation {
     outflow_.mass += lastOutflow_.mass.value();
     outflow_.energy += lastOutflow_.energy.value();
     particles_.reorder(keep);
-    permuteCounted(keep);
-    const auto select = [&](auto& values) {
-      std::remove_reference_t<decltype(values)> kept(keep.size());
-      for (std::size_t k = 0; k < keep.size(); ++k) kept[k] = values[keep[k]];
-      values.swap(kept);
-    };
-    select(previous_.position);
-    select(previous_.velocity);
-    select(previous_.density);
-    if (!previous_.referencePosition.empty()) select(previous_.referencePosition);
+    followReorder(keep);
     neighbours_.build(particles_.position, particles_.id, particles_.kind);
   }
 
@@ -466,7 +476,7 @@ class Simulation {
   void reorderAndRebuild() {
     const std::vector<std::uint32_t> order = neighbours_.cellOrder(particles_.position, particles_.id);
     particles_.reorder(order);
-    permuteCounted(order);
+    followReorder(order);
     neighbours_.build(particles_.position, particles_.id, particles_.kind);
   }
 

@@ -1,6 +1,7 @@
 // An open outflow: water leaving the domain through a side the user declares open is removed
 // and counted, not a breakdown; through a closed side it is one. And the time-step floor.
 #include <cmath>
+#include <map>
 
 #include "caseRunner.h"
 #include "core/dictionary.h"
@@ -135,10 +136,22 @@ TEST(TimeStepFloor, CollapseIsABreakdownNamingTheParticle) {
             std::string::npos)
       << r.errors;
   EXPECT_NE(r.errors.find("numerical breakdown at t = 0.015"), std::string::npos) << r.errors;
-  // The last good state, one step before the gate starts, is the latest time directory.
+  // The last good state, one step before the gate starts, is the latest time directory; each
+  // particle's values are its own (the walls where they stand at the start: the state saved
+  // before the step follows the particles' memory when the collapsing evaluation reorders it).
   ASSERT_FALSE(c.times().empty());
   EXPECT_NEAR(c.times().back().value, 0.015, 2e-4);
   EXPECT_LE(c.times().back().value, 0.015);
+  const io::ParticleFileData start = c.particles("0"), good = c.particles(c.times().back().name);
+  ASSERT_EQ(good.size(), start.size());
+  std::map<std::int64_t, io::Vec3> wall;
+  for (std::size_t i = 0; i < start.size(); ++i)
+    if (start.kind[i] == 1) wall[start.id[i]] = start.position[i];
+  ASSERT_GT(wall.size(), 100u);
+  long moved = 0;
+  for (std::size_t i = 0; i < good.size(); ++i)
+    if (const auto at = wall.find(good.id[i]); at != wall.end()) moved += good.position[i] != at->second;
+  EXPECT_EQ(moved, 0) << "fixed wall particles with another particle's position in the last good state";
 }
 
 // A floor the start state is already below is bad input: nothing is written.

@@ -174,28 +174,86 @@ TEST(Parallel, RebalancingKeepsTheLoadEvenAndTheSerialRunsBits) {
   expectSameTimes(serial, c, 0.0, "3 ranks rebalanced, restarted at 0.2 s");
 }
 
-// energy.dat and its growth check (doc/parallel.md 2.4): the wet bed at dx = 0.01 m without
-// viscosity gains energy from 0.5 s on (Breakdown.EnergyGrowthIsDiagnosed); with the limit at
-// 0.4% the run on 2 ranks stops where the serial one stops, exit code 2 and the growth named,
-// with the serial run's energy.dat (the failed time's row last) and its written times.
-TEST(Parallel, EnergyGrowthStopsTheRunWhereTheSerialRunStops) {
-  Case serial("wetDamBreak", "parallel_energyGrowth_serial");
-  serial.set("system/preProcessDict", "dx", "0.01");
-  serial.runUntil(1.0, 0.02);
-  serial.set("system/controlDict", "functions", "{}");
-  serial.set("system/controlDict", "maxEnergyGrowth", "0.004");
-  serial.set("system/sphSchemes", "viscosity.model", "none");
-  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
-  Case c(serial, "parallel_energyGrowth");
-  ASSERT_EQ(serial.run("sphFoam").exitCode, 2);
+namespace {
+
+// serial's start copied as c, both set up to break down, run serially and on n ranks: the
+// parallel run stops as the serial one, with its exit code 2 and its stderr line (the time, the
+// step, the particle, the likely cause); the same last good state (reconstructed) and energy.dat;
+// and the broken state, gathered, in the same <time>.failed/, to the byte.
+void expectTheSerialRunsBreakdown(const Case& serial, const Case& c, const std::array<int, 3>& n,
+                                  const std::string& what) {
+  const RunResult alone = serial.run("sphFoam");
+  ASSERT_EQ(alone.exitCode, 2) << alone.errors;
+  decompose(c, n);
+  const RunResult r = runParallel(c, n[0] * n[1] * n[2]);
+  EXPECT_EQ(r.exitCode, 2) << what << ": " << r.errors;
+  EXPECT_EQ(r.errors, alone.errors) << what;
+  ASSERT_EQ(c.run("reconstructPar").exitCode, 0) << what;
+  EXPECT_EQ(c.times().back().name, serial.times().back().name) << what;
+  expectSameTimes(serial, c, 0.0, what);
+  int failed = 0;
+  for (const auto& e : fs::directory_iterator(serial.dir())) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 7 || name.substr(name.size() - 7) != ".failed") continue;
+    ++failed;
+    for (const char* file : {"particles.vtp", "uniform/time"})
+      EXPECT_TRUE(fs::exists(c.dir() / name / file) && readText(c.dir() / name / file) == readText(e.path() / file))
+          << what << ": " << name << "/" << file << " is not the serial run's";
+  }
+  EXPECT_EQ(failed, 1) << what;
+}
+
+}  // namespace
+
+// The breakdown diagnosis under -parallel (doc/parallel.md 2.4) as in the serial run
+// (doc/design.md 8.3), for each kind of breakdown: a fixed step 50 times the stable one breaks
+// the wet bed's densities within two steps (3 ranks); a gate yanked at 60 m/s collapses the
+// stable step below its floor (2 ranks: the limiting particle is a moving one near a border);
+// the wet bed without viscosity gains energy past 0.4% (2 ranks, the check at a write time).
+TEST(Parallel, BreakdownsAreDiagnosedAsInTheSerialRun) {
+  {
+    Case serial = wetBed("parallel_breakdown_serial");
+    serial.set("system/controlDict", "adjustTimeStep", "false");
+    serial.set("system/controlDict", "deltaT", "0.004");
+    ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+    expectTheSerialRunsBreakdown(serial, Case(serial, "parallel_breakdown"), {3, 1, 1}, "a fixed step");
+  }
+  {
+    Case serial("wetDamBreak", "parallel_collapse_serial");
+    serial.runUntil(0.1, 0.01);
+    serial.set("system/controlDict", "functions", "{}");
+    serial.set("system/controlDict", "minDeltaT", "3e-5");
+    serial.set("constant/motionProperties", "gate.velocity", "[0, 0, 60]");
+    serial.set("constant/motionProperties", "gate.startTime", "0.015");
+    ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+    expectTheSerialRunsBreakdown(serial, Case(serial, "parallel_collapse"), {2, 1, 1}, "a collapsed step");
+  }
+  {
+    Case serial("wetDamBreak", "parallel_energyGrowth_serial");
+    serial.set("system/preProcessDict", "dx", "0.01");
+    serial.runUntil(1.0, 0.02);
+    serial.set("system/controlDict", "functions", "{}");
+    serial.set("system/controlDict", "maxEnergyGrowth", "0.004");
+    serial.set("system/sphSchemes", "viscosity.model", "none");
+    ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+    expectTheSerialRunsBreakdown(serial, Case(serial, "parallel_energyGrowth"), {2, 1, 1}, "energy growth");
+  }
+}
+
+// A start state that is not sound is bad input under -parallel too (exit 1, one line naming the
+// processor directory's file that holds the broken particle), and changes no file.
+TEST(Parallel, UnsoundStartStateIsBadInput) {
+  Case c = wetBed("parallel_unsoundStart");
+  c.set("system/sphSchemes", "densityLimits", "[0.999, 1.0001]");
+  ASSERT_EQ(c.run("preProcess").exitCode, 0);
   decompose(c, {2, 1, 1});
+  const auto before = snapshot(c.dir());
   const RunResult r = runParallel(c, 2);
-  EXPECT_EQ(r.exitCode, 2) << r.errors;
+  EXPECT_EQ(r.exitCode, 1) << r.errors;
   EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
-  EXPECT_NE(r.errors.find("the water's energy grew by"), std::string::npos) << r.errors;
-  ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
-  EXPECT_EQ(c.times().back().name, serial.times().back().name);
-  expectSameTimes(serial, c, 0.0, "2 ranks, energy growth");
+  EXPECT_NE(r.errors.find("/particles.vtp: the start state is not sound: density"), std::string::npos) << r.errors;
+  EXPECT_NE(r.errors.find("processor"), std::string::npos) << r.errors;
+  EXPECT_TRUE(snapshot(c.dir()) == before);
 }
 
 // ParaView opens a decomposed case as one (doc/parallel.md 2.5): the case's particles.pvd lists

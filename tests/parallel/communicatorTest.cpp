@@ -126,7 +126,9 @@ TEST(Halo, EachRankReceivesExactlyTheParticlesWithinTheRadiusOfItsBox) {
     if (boxes.owner(p.x) != self && boxes.distance(static_cast<std::size_t>(self), p.x) <= radius)
       expected.push_back(p);
   EXPECT_EQ(ids(halo), ids(expected));
-  if (world->size() > 1) EXPECT_GT(halo.size(), 0u);
+  if (world->size() > 1) {
+    EXPECT_GT(halo.size(), 0u);
+  }
   // Every owned particle's neighbours within the radius are owned or in the halo.
   std::vector<std::int64_t> local = ids(owned), haloIds = ids(halo);
   local.insert(local.end(), haloIds.begin(), haloIds.end());
@@ -134,7 +136,9 @@ TEST(Halo, EachRankReceivesExactlyTheParticlesWithinTheRadiusOfItsBox) {
   for (const Particle& p : owned)
     for (const Particle& q : all) {
       const double dxz = std::hypot(p.x[0] - q.x[0], p.x[2] - q.x[2]);
-      if (dxz <= radius) ASSERT_TRUE(std::binary_search(local.begin(), local.end(), q.id)) << q.id;
+      if (dxz <= radius) {
+        ASSERT_TRUE(std::binary_search(local.begin(), local.end(), q.id)) << q.id;
+      }
     }
 }
 

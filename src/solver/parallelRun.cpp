@@ -120,6 +120,17 @@ std::optional<std::string> firstError(const parallel::Communicator& world, const
   return std::string(reinterpret_cast<const char*>(message.data()), message.size());
 }
 
+// Rank 0's text on every rank. Every rank must call it.
+std::string fromRankZero(const parallel::Communicator& world, const std::string& text) {
+  std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(world.size()));
+  if (world.rank() == 0)
+    for (auto& message : to)
+      message.assign(reinterpret_cast<const std::byte*>(text.data()),
+                     reinterpret_cast<const std::byte*>(text.data()) + text.size());
+  const std::vector<std::byte> message = world.exchange(to)[0];
+  return std::string(reinterpret_cast<const char*>(message.data()), message.size());
+}
+
 // How many passes over neighbours a step makes, each reading what the one before computed:
 // each evaluation of the time scheme its interaction (SPS: the stress, then its divergence),
 // and before it mDBC's boundary densities (read from the water at the ghost nodes); particle
@@ -209,6 +220,10 @@ class ParallelRun {
                       runFunctionObjects(true);
                     });
     runTime.combineSignalsWith([this](int signal) { return static_cast<int>(world_.max(signal)); });
+    // controlDict's edits as rank 0 reads them (runTimeModifiable), on every rank at one step.
+    runTime.shareControlDictWith(world_.rank() == 0, [this](const std::optional<std::string>& edited) {
+      return world_.max(edited ? 1.0 : 0.0) > 0.0 ? std::optional(fromRankZero(world_, edited.value_or(""))) : std::nullopt;
+    });
     runTime_ = &runTime;
     startName_ = runTime.timeName();
     // energy.dat and the growth check as in a serial run: rank 0 writes, every rank checks the
@@ -723,7 +738,6 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
           (processorDir / in->startName / "particles.vtp").string(), in->start.subdomain, boxes,
           world.rank(), world.size(), world.size(), boxes));
     decomposition = parallel::readDecomposeParDict(caseDir, in->start.dimension);
-    in->control.runTimeModifiable = false;  // every rank must run the same settings
   } catch (const std::exception& e) {
     error = e.what();
   }
@@ -746,7 +760,6 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
               in->control.endTime);
     return exitCode::ok;
   }
-  log::info("runTimeModifiable is off under -parallel: controlDict is read once");
   // Ranks on one machine share its cores: without OMP_NUM_THREADS each takes its share (more
   // threads than cores spin against each other, tens of times slower).
   if (std::getenv("OMP_NUM_THREADS") == nullptr) {

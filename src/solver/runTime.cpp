@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -185,11 +187,22 @@ std::string RunTime::writeName(double value) {
 void RunTime::readModifiedControlDict() {
   if (!control_.runTimeModifiable) return;
   const fs::path file = caseDir_ / "system" / "controlDict";
-  const std::optional<FileStamp> stamp = fileStamp(file);
-  if (!stamp || stamp == controlDictStamp_) return;
-  controlDictStamp_ = stamp;
+  std::optional<std::string> edited;  // the text of the edited file
+  if (readsControlDict_) {
+    if (const std::optional<FileStamp> stamp = fileStamp(file); stamp && stamp != controlDictStamp_) {
+      std::ifstream in(file, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      if (in) {  // else replaced between the stat and the read: seen at the next step
+        controlDictStamp_ = stamp;
+        edited = text.str();
+      }
+    }
+  }
+  if (shareControlDict_) edited = shareControlDict_(edited);  // every rank the same edit, at once
+  if (!edited) return;
   try {
-    RunControl updated = readRunControl(Dictionary::read(file));
+    RunControl updated = readRunControl(Dictionary::parse(*edited, file.string()));
     RunControl& c = control_;
     c.endTime = updated.endTime;
     c.stopAt = updated.stopAt;

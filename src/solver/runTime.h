@@ -56,6 +56,14 @@ class RunTime {
   // A parallel run's ranks see a signal at different steps: loop() asks combine (each rank's
   // pending signal, 0 for none) for the one they all act on.
   void combineSignalsWith(std::function<int(int)> combine) { combineSignals_ = std::move(combine); }
+  // And must apply an edit of controlDict (runTimeModifiable) at the same step: only the ranks
+  // that `read` look at the file, and share hands every rank the edited text one of them read
+  // (or none).
+  using ShareEdit = std::function<std::optional<std::string>(const std::optional<std::string>&)>;
+  void shareControlDictWith(bool read, ShareEdit share) {
+    readsControlDict_ = read;
+    shareControlDict_ = std::move(share);
+  }
   // ok, or after a signal interrupted (SIGINT) or terminated (SIGTERM).
   int exitStatus() const { return exitStatus_; }
 
@@ -105,6 +113,8 @@ class RunTime {
   RestStep rest_;
   std::function<void()> write_;
   std::function<int(int)> combineSignals_;  // unset: this process's own
+  bool readsControlDict_ = true;
+  ShareEdit shareControlDict_;  // unset: this process's own edit
   double value_ = 0.0;
   long index_ = 0;
   double deltaT_ = 0.0;

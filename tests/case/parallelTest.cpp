@@ -6,6 +6,7 @@
 // objects write the serial run's files. What it does not run yet, and a decomposition that does
 // not fit mpirun's ranks, are one line and no file changed.
 #include <map>
+#include <regex>
 #include <string>
 
 #include <fmt/format.h>
@@ -348,6 +349,57 @@ TEST(Parallel, SigtermStopsEveryRankAtTheSameStep) {
   EXPECT_LT(times0.back().value, 1.5);
   EXPECT_EQ(c.run("reconstructPar", 1, "-latestTime").exitCode, 0);
   EXPECT_TRUE(fs::exists(c.dir() / times0.back().name / "particles.vtp"));
+}
+
+// runTimeModifiable under -parallel (doc/parallel.md 2.4): rank 0 reads an edit of controlDict
+// and every rank applies it at the same step. The wet bed started to 1.5 s and, once 0.01 s is
+// written, cut to endTime 0.05: the serial run to 0.05 s, to the byte; started again and told
+// stopAt writeNow: every rank writes the same step's time, which reconstructPar joins.
+TEST(Parallel, ControlDictEditsReachEveryRankAtTheSameStep) {
+  Case serial = wetBed("parallel_edit_serial");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case start(serial, "parallel_edit_start");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  start.set("system/controlDict", "endTime", "1.5");
+  start.set("system/controlDict", "stopAt", "endTime");
+  const auto runEditing = [&](const Case& c, const std::string& edit) {
+    decompose(c, {2, 1, 1});
+    const std::string command = fmt::format(
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} -q --oversubscribe -np 2 -x "
+        "OMP_NUM_THREADS=1 {} -parallel -case {} > {} 2>&1 & pid=$!; "
+        "while [ ! -f {}/processor0/0.01/uniform/time ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; "
+        "sed -i '{}' {}/system/controlDict; wait $pid",
+        SPH_MPIEXEC, applicationPath("sphFoam").string(), c.dir().string(), (c.dir() / "log.edit").string(),
+        c.dir().string(), edit, c.dir().string());
+    const int status = std::system(command.c_str());
+    return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(c.dir() / "log.edit")};
+  };
+  {
+    Case c(start, "parallel_edit_endTime");
+    const auto [code, log] = runEditing(c, "s/^endTime:.*/endTime: 0.05/");
+    ASSERT_EQ(code, 0) << log;
+    EXPECT_NE(log.find("Re-read"), std::string::npos) << log;
+    ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
+    EXPECT_EQ(c.times().back().name, "0.05");
+    expectSameTimes(serial, c, 0.0, "2 ranks, endTime edited while running");
+  }
+  {
+    Case c(start, "parallel_edit_writeNow");
+    const auto [code, log] = runEditing(c, "s/^stopAt:.*/stopAt: writeNow/");
+    ASSERT_EQ(code, 0) << log;
+    std::smatch stopped;
+    ASSERT_TRUE(std::regex_search(log, stopped, std::regex("stopAt writeNow: stopped at t = ([0-9.e+-]+)"))) << log;
+    const double t = std::stod(stopped[1]);
+    EXPECT_GT(t, 0.01);
+    EXPECT_LT(t, 1.5) << "not stopped by the edit";
+    const auto times0 = io::listTimeDirectories(c.dir() / "processor0");
+    const auto times1 = io::listTimeDirectories(c.dir() / "processor1");
+    ASSERT_FALSE(times0.empty());
+    EXPECT_EQ(times0.back().name, io::timeName(t));
+    EXPECT_EQ(times1.back().name, times0.back().name);
+    ASSERT_EQ(c.run("reconstructPar", 1, "-latestTime").exitCode, 0);
+    EXPECT_EQ(c.particles(times0.back().name).time, t);
+  }
 }
 
 // A rank killed with SIGKILL mid-run (mpirun then ends the others) leaves every written time of

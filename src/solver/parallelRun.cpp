@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <numeric>
 #include <optional>
@@ -158,6 +160,19 @@ struct ErrorOfAllRanks {
   std::string message;  // rank 0's; "" on the others
 };
 
+// Adds the wall time of its scope to seconds.
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& seconds) : seconds_(seconds) {}
+  ~Stopwatch() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+ private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 constexpr std::int64_t noParticle = std::numeric_limits<std::int64_t>::max();  // firstBrokenId's none
 
 template <int Dim>
@@ -300,6 +315,18 @@ class ParallelRun {
     if (decomposition_.rebalanceImbalance > 0)
       log::info("Rebalanced {} times (imbalance over {}; postProcessing/balance)", rebalances_,
                 decomposition_.rebalanceImbalance);
+    // Each rank's own figures (in its log: -logRanks), and how evenly the work fell.
+    const double mostComputing = world_.max(computeSeconds_), leastComputing = world_.min(computeSeconds_);
+    ExactSum computing;
+    computing.add(computeSeconds_);
+    const double meanComputing = world_.sum(computing) / world_.size();
+    log::info("Computing its particles' steps: {:.3f} to {:.3f} s a rank, the most {:.3f} times the "
+              "mean (the rest of the wall time: exchanges, waiting for the slowest, writes)",
+              leastComputing, mostComputing, meanComputing > 0 ? mostComputing / meanComputing : 1.0);
+    log::info("This rank ({} of {}): {} particles own at the end, {:.4g} halo particles a step; "
+              "{:.3f} s computing, {:.3f} s in halo exchanges and repartitions",
+              world_.rank(), world_.size(), ownCount(), steps > 0 ? haloReceived_ / steps : 0.0,
+              computeSeconds_, exchangeSeconds_);
     runTime_ = nullptr;
     energy_ = nullptr;
     return exitCode;
@@ -309,9 +336,16 @@ class ParallelRun {
   // repartition where particles have moved far enough), then the rates of this rank's particles
   // and the stable step over all ranks' own particles.
   TimeStepLimits evaluate() {
-    if (!sim_ || repartitionDue_) repartition();
-    else refreshHalo();
-    TimeStepLimits limits = sim_->evaluate();
+    {
+      const Stopwatch timed(exchangeSeconds_);
+      if (!sim_ || repartitionDue_) repartition();
+      else refreshHalo();
+    }
+    TimeStepLimits limits;
+    {
+      const Stopwatch timed(computeSeconds_);
+      limits = sim_->evaluate();
+    }
     limits.force = world_.min(limits.force);
     limits.acoustic = world_.min(limits.acoustic);
     limits.viscous = world_.min(limits.viscous);
@@ -321,7 +355,10 @@ class ParallelRun {
   void advance(double dt, double end) {
     const std::size_t before = sim_->particles().size();
     previous_ = {time_, stepIndex_, boundaryWork_};
-    sim_->advance(dt, end);
+    {
+      const Stopwatch timed(computeSeconds_);
+      sim_->advance(dt, end);
+    }
     stepped_ = true;
     if (moving_) boundaryWork_ += dt * world_.sum(sim_->lastBoundaryPower());
     if (hasOutflow_) {  // the serial run's exact sums of the step, over every rank's
@@ -700,6 +737,7 @@ class ParallelRun {
   bool stepped_ = false;                    // sim_ has taken a step (holds the state before it)
   ParticleSet<Dim> ownBeforeRepartition_;  // own particles before the step before sim_ was built
   double haloReceived_ = 0.0;  // halo particles received by this rank, all steps
+  double computeSeconds_ = 0.0, exchangeSeconds_ = 0.0;  // this rank's, in its steps
   long partitions_ = 0;        // repartitions (migration and new halos) of this run
   long rebalances_ = 0;        // of them, with new boxes
   std::optional<BalanceFile> balance_;  // rank 0
@@ -718,7 +756,7 @@ class ParallelRun {
 
 }  // namespace
 
-int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
+int runParallel(const fs::path& caseDir, parallel::Communicator& world, bool logRanks) {
   std::optional<CaseInput> in;
   parallel::DecomposeSettings decomposition;
   std::string error;
@@ -729,6 +767,12 @@ int runParallel(const fs::path& caseDir, parallel::Communicator& world) {
                                    "(decomposePar, with numberOfSubdomains {})",
                                    caseDir.string(), processorDir.filename().string(), world.rank(),
                                    world.size(), world.size()));
+    if (logRanks && world.rank() != 0) {  // rank 0's output stays where mpirun sends it
+      const fs::path log = processorDir / "log.sphFoam";
+      if (!std::freopen(log.c_str(), "w", stdout))
+        throw InputError(fmt::format("{}: cannot be written (-logRanks): {}", log.string(), std::strerror(errno)));
+      log::info("sphFoam -parallel: the log of rank {} of {} ({})", world.rank(), world.size(), caseDir.string());
+    }
     in = readCase(caseDir, processorDir);
     const auto boxes = in->start.subdomainBoxes.size();
     if (in->start.subdomain != world.rank() || boxes != static_cast<std::size_t>(world.size()))

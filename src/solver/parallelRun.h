@@ -12,6 +12,8 @@ class Communicator;
 
 // Runs the case in caseDir from processor<rank>/ of every rank; returns the exit code (the same
 // on every rank). Bad input is one InputError, the same on every rank, before any file changes.
-int runParallel(const std::filesystem::path& caseDir, parallel::Communicator& world);
+// logRanks: the output of each rank but 0 (whose output is the run's log) goes to
+// processor<rank>/log.sphFoam instead of nowhere.
+int runParallel(const std::filesystem::path& caseDir, parallel::Communicator& world, bool logRanks);
 
 }  // namespace sph

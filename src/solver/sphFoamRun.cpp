@@ -321,10 +321,12 @@ int sphFoamMain(int argc, char** argv) {
       argc, argv, "sphFoam",
       "Weakly-compressible SPH solver for free-surface flows: advances the particles of a case "
       "from its start time directory to endTime.",
-      [&](const Arguments&, const fs::path& caseDir) {
+      [&](const Arguments& args, const fs::path& caseDir) {
+        if (args.found("logRanks") && !parallelRun)
+          throw InputError("-logRanks: only with -parallel (the log of each rank of a parallel run)");
         if (parallelRun) {
 #ifdef SPHFOAM_MPI
-          return runParallel(caseDir, *world);
+          return runParallel(caseDir, *world, args.found("logRanks"));
 #else
           throw InputError(
               "-parallel: this sphFoam was built without MPI (install libopenmpi-dev and build "
@@ -341,7 +343,9 @@ int sphFoamMain(int argc, char** argv) {
         return TimeLoop<3>(std::move(in)).run();
       },
       {{"parallel", "", "run a decomposed case (decomposePar) over the ranks of mpirun, each in "
-                        "its processor directory (doc/parallel.md)"}});
+                        "its processor directory (doc/parallel.md)"},
+       {"logRanks", "", "with -parallel: each rank but 0 writes its log to "
+                        "processor<rank>/log.sphFoam (rank 0's is the run's output)"}});
 }
 
 }  // namespace sph

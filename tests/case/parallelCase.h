@@ -26,12 +26,12 @@ inline void decompose(const Case& c, const std::array<int, 3>& n, const std::str
             options);
 }
 
-// mpirun -np ranks sphFoam -parallel on c, one thread a rank; -q: without mpirun's own lines
-// about a rank's non-zero exit, only the solver's.
-inline RunResult runParallel(const Case& c, int ranks) {
+// mpirun -np ranks sphFoam -parallel [options] on c, one thread a rank; -q: without mpirun's
+// own lines about a rank's non-zero exit, only the solver's.
+inline RunResult runParallel(const Case& c, int ranks, const std::string& options = "") {
   return runShell(fmt::format("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} "
-                              "-q --oversubscribe -np {} -x OMP_NUM_THREADS=1 {} -parallel -case {}",
-                              SPH_MPIEXEC, ranks, applicationPath("sphFoam").string(),
+                              "-q --oversubscribe -np {} -x OMP_NUM_THREADS=1 {} -parallel {} -case {}",
+                              SPH_MPIEXEC, ranks, applicationPath("sphFoam").string(), options,
                               c.dir().string()),
                   c.dir() / "log.sphFoam.parallel", c.dir() / "err.sphFoam.parallel");
 }

@@ -402,6 +402,38 @@ TEST(Parallel, ControlDictEditsReachEveryRankAtTheSameStep) {
   }
 }
 
+// A log per rank only on request (doc/parallel.md 2.4): by default only rank 0 prints (the
+// run's log, with every rank's work summed up); with -logRanks each other rank writes its own
+// to processor<rank>/log.sphFoam, and the run is the same. -logRanks alone is bad input.
+TEST(Parallel, ALogPerRankOnlyOnRequest) {
+  Case serial = wetBed("parallel_logRanks_serial");
+  ASSERT_EQ(serial.run("preProcess").exitCode, 0);
+  Case c(serial, "parallel_logRanks");
+  ASSERT_EQ(serial.run("sphFoam").exitCode, 0);
+  const RunResult bad = serial.run("sphFoam", 1, "-logRanks");
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.errors.find("-logRanks: only with -parallel"), std::string::npos) << bad.errors;
+  decompose(c, {2, 1, 1});
+  const RunResult quiet = runParallel(c, 2);
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.errors;
+  EXPECT_NE(quiet.output.find("Computing its particles' steps: "), std::string::npos) << quiet.output;
+  EXPECT_NE(quiet.output.find("This rank (0 of 2): "), std::string::npos) << quiet.output;
+  EXPECT_EQ(quiet.output.find("This rank (1 of 2)"), std::string::npos) << quiet.output;
+  EXPECT_FALSE(fs::exists(c.dir() / "processor1" / "log.sphFoam"));
+
+  decompose(c, {2, 1, 1});
+  const RunResult logged = runParallel(c, 2, "-logRanks");
+  ASSERT_EQ(logged.exitCode, 0) << logged.errors;
+  EXPECT_FALSE(fs::exists(c.dir() / "processor0" / "log.sphFoam"));
+  const std::string rank1 = readText(c.dir() / "processor1" / "log.sphFoam");
+  EXPECT_NE(rank1.find("the log of rank 1 of 2"), std::string::npos) << rank1;
+  EXPECT_NE(rank1.find("Time = 0.05"), std::string::npos) << rank1;
+  EXPECT_NE(rank1.find("This rank (1 of 2): "), std::string::npos) << rank1;
+  EXPECT_EQ(logged.output.find("This rank (1 of 2)"), std::string::npos) << logged.output;
+  ASSERT_EQ(c.run("reconstructPar").exitCode, 0);
+  expectSameTimes(serial, c, 0.0, "2 ranks, -logRanks");
+}
+
 // A rank killed with SIGKILL mid-run (mpirun then ends the others) leaves every written time of
 // every processor directory readable (each written under a temporary name and renamed), and
 // reconstructPar joins the times they all hold.

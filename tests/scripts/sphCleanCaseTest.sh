@@ -1,7 +1,7 @@
 #!/bin/sh
 # bin/sphCleanCase: keeps system/, constant/, 0/ and what is not a result (README.md, Allrun,
-# notes/, mine.old/); removes the other time directories, <time>.tmp/.failed/.old, postProcessing/,
-# log.*, particles.pvd.tmp, and rewrites particles.pvd to list 0/ alone (removed without
+# notes/, mine.old/, processorA/); removes the other time directories, <time>.tmp/.failed/.old,
+# postProcessing/, log.*, particles.pvd.tmp, processor<N>/ and processors/, and rewrites particles.pvd to list 0/ alone (removed without
 # 0/particles.vtp); the same by -case DIR, a positional CASE and the current directory; -help
 # (in a case: nothing removed); refuses a non-case, an unknown option and two cases with one
 # line and exit 1, removing nothing.
@@ -13,7 +13,8 @@ script=$src/bin/sphCleanCase
 # makeCase DIR: a case after a run.
 makeCase() {
     rm -rf "$1"
-    mkdir -p "$1/system" "$1/constant" "$1/0" "$1/notes" "$1/mine.old"
+    mkdir -p "$1/system" "$1/constant" "$1/0" "$1/notes" "$1/mine.old" "$1/processor0/0" \
+        "$1/processor12/0.1" "$1/processors/0.1" "$1/processorA"
     for t in 0.05 0.1 1e-3 0.15.tmp 0.2.failed 0.3.old; do mkdir -p "$1/$t/uniform"; touch "$1/$t/particles.vtp"; done
     mkdir -p "$1/postProcessing/energy/0"
     echo "endTime: 1" > "$1/system/controlDict"
@@ -24,17 +25,19 @@ makeCase() {
 }
 kept() {
     assertExists "$1/system/controlDict" "$1/constant/fluidProperties" "$1/0/particles.vtp" \
-        "$1/README.md" "$1/Allrun" "$1/notes/a" "$1/mine.old"
+        "$1/README.md" "$1/Allrun" "$1/notes/a" "$1/mine.old" "$1/processorA"
 }
 allThere() {
     kept "$1"
     assertExists "$1/0.05" "$1/0.1" "$1/1e-3" "$1/0.15.tmp" "$1/0.2.failed" "$1/0.3.old" \
-        "$1/postProcessing" "$1/log.preProcess" "$1/log.sphFoam" "$1/particles.pvd.tmp"
+        "$1/postProcessing" "$1/log.preProcess" "$1/log.sphFoam" "$1/particles.pvd.tmp" \
+        "$1/processor0" "$1/processor12" "$1/processors"
 }
 cleaned() {
     kept "$1"
     assertMissing "$1/0.05" "$1/0.1" "$1/1e-3" "$1/0.15.tmp" "$1/0.2.failed" "$1/0.3.old" \
-        "$1/postProcessing" "$1/log.preProcess" "$1/log.sphFoam" "$1/particles.pvd.tmp"
+        "$1/postProcessing" "$1/log.preProcess" "$1/log.sphFoam" "$1/particles.pvd.tmp" \
+        "$1/processor0" "$1/processor12" "$1/processors"
     assertFileText "$1/0/particles.vtp" "particles"
     assertFileText "$1/particles.pvd" '<?xml version="1.0"?>
 <VTKFile type="Collection" version="0.1" byte_order="LittleEndian">

@@ -1,2 +1,3 @@
-add_library(sphStudies studySettings.cpp studyRun.cpp studyReport.cpp endToEndRun.cpp)
+add_library(sphStudies studySettings.cpp studyRun.cpp studyReport.cpp endToEndRun.cpp
+  scalingRun.cpp)
 target_link_libraries(sphStudies PUBLIC sphCore PRIVATE sphIo sphPostProcess)

@@ -2,6 +2,9 @@ add_executable(sphBench sphBench.cpp)
 target_link_libraries(sphBench PRIVATE sphSolver sphStudies)
 target_compile_definitions(sphBench PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+if(SPHFOAM_MPI)  # the strong-scaling rows run sphFoam -parallel under mpirun
+  target_compile_definitions(sphBench PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # sphBench once more for each optional model, compiled without it: the proof that a model
 # switched off costs nothing (bin/sphBenchModelsRemoved, doc/benchmark.md). Off by default: three

@@ -17,6 +17,7 @@
 #include "models/compiledModels.h"
 #include "solver/benchmark.h"
 #include "study/endToEndRun.h"
+#include "study/scalingRun.h"
 
 namespace fs = std::filesystem;
 using sph::bench::BenchCase;
@@ -168,6 +169,62 @@ std::string endToEndMarkdown(const EndToEndRow& row) {
   return md;
 }
 
+// Strong scaling (doc/parallel.md 2.6): the wet bed at the finest dx of the blocks and the 3D
+// block of about 100k particles, each run in one process on 1 and 2 threads and under mpirun
+// on 1 and 2 ranks; quick: the wet bed at dx = 0.005 m for 0.01 s.
+std::vector<sph::study::ScalingCase> scalingCases(bool quick, const fs::path& root) {
+  const fs::path wetBed = root / "tutorials" / "wetDamBreak";
+  if (quick) return {{"wetBed dx=0.005", wetBed, 0.005, 0.01}};
+  return {{"wetBed dx=0.00125", wetBed, 0.00125, 0.05},
+          {"block3D dx=0.007", root / "etc" / "benchmarkCases" / "waterBlock3D", 0.007, 0.02}};
+}
+
+std::string scalingLabel(const sph::study::ScalingRow& row) {
+  if (row.ranks == 0) return fmt::format("{} thread{}", row.threads, row.threads > 1 ? "s" : "");
+  return fmt::format("{} rank{} x 1 thread", row.ranks, row.ranks > 1 ? "s" : "");
+}
+
+// The rows of every scaling case, printed as they come; scaling.csv and a section of results.md.
+// False if a run failed or a run's result differs from the 1-thread run's.
+bool runScalingRows(bool quick, const fs::path& root, const fs::path& output, const fs::path& binDir,
+                    const std::string& mpiexec, std::string& md) {
+  fmt::print("\nStrong scaling: sphFoam on 1 and 2 threads, sphFoam -parallel on 1 and 2 ranks of 1 "
+             "thread (in {})\n{:<22} {:<20} {:>9} {:>6} {:>8} {:>12} {:>9}  {}\n",
+             (output / "scaling").string(), "case", "run", "particles", "steps", "wall s", "p-steps/s",
+             "speed-up", "result");
+  std::string csv = "case,dx,ranks,threads,particles,steps,wall_s,particle_steps_per_s,speedup,same_bits\n";
+  md += "\n## Strong scaling (sphFoam's time loop; result: the 1-thread run's last written time, byte for byte)\n\n"
+        "| case | run | particles | steps | wall s | particle-steps/s | speed-up over 1 thread | result |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  bool ok = true;
+  for (const sph::study::ScalingCase& c : scalingCases(quick, root)) {
+    const auto rows = sph::study::runScaling(c, output / "scaling", binDir, mpiexec);
+    const double reference = rows.front().run.failure.empty() ? rows.front().run.wallTime : 0.0;
+    for (const sph::study::ScalingRow& row : rows) {
+      const sph::study::RunResult& r = row.run;
+      if (!r.failure.empty()) {
+        fmt::print("{:<22} {:<20} failed: {}\n", c.name, scalingLabel(row), r.failure);
+        ok = false;
+        continue;
+      }
+      const double speedup = reference > 0 && r.wallTime > 0 ? reference / r.wallTime : 0.0;
+      const std::string result = row.sameBits ? "the same bits" : "DIFFERS";
+      ok = ok && row.sameBits;
+      fmt::print("{:<22} {:<20} {:>9} {:>6} {:>8.3f} {:>12.4g} {:>9.2f}  {}\n", c.name, scalingLabel(row),
+                 r.particles, r.steps, r.wallTime, r.particleStepsPerSecond, speedup, result);
+      std::fflush(stdout);
+      csv += fmt::format("{},{},{},{},{},{},{:.3f},{:.6g},{:.3f},{}\n", c.name, c.dx, row.ranks,
+                         row.threads, r.particles, r.steps, r.wallTime, r.particleStepsPerSecond,
+                         speedup, row.sameBits ? "yes" : "no");
+      md += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3g} M | {:.2f} | {} |\n", c.name,
+                        scalingLabel(row), r.particles, r.steps, r.wallTime,
+                        r.particleStepsPerSecond / 1e6, speedup, result);
+    }
+  }
+  sph::io::writeFileAtomically(output / "scaling.csv", csv);
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -184,7 +241,7 @@ int main(int argc, char** argv) {
          {"modelCost", "", "only the rows of the model costs (wet bed, each model on and off)"},
          {"only", "LABEL",
           "only the rows with this case or models label ('block3D dx=0.007', 'xsph off', 'end to "
-          "end')"},
+          "end', 'scaling': the strong-scaling rows)"},
          {"output", "DIR", "where to write results.csv and results.md (default: sphBench)"},
          {"passes", "N", "passes over all cases; the fastest pass of each case counts (default 3)"},
          {"root", "DIR", "the sphFoam source tree with tutorials/ (default: this build's)"}});
@@ -208,7 +265,7 @@ int main(int argc, char** argv) {
     if (args.found("only")) {
       const std::string only = args.value("only");
       std::erase_if(cases, [&](const BenchCase& c) { return c.variant != only && c.name != only; });
-      if (cases.empty() && only != "end to end")
+      if (cases.empty() && only != "end to end" && only != "scaling")
         throw sph::InputError(fmt::format("-only: no rows labelled '{}'", only));
     }
     std::vector<BenchResult> results;
@@ -289,9 +346,13 @@ int main(int argc, char** argv) {
                             ? fmt::format("{:.3g} M", r.flowingParticleStepsPerSecond / 1e6)
                             : std::string("-"));
     }
-    // The tutorial end to end last, on the machine as the blocks found it.
-    if (!args.found("modelCost") && *sph::compiled::removedModel == '\0' &&
-        (!args.found("only") || args.value("only") == "end to end")) {
+    // The tutorial end to end after the blocks, on the machine as they found it; then the
+    // strong scaling (a build with MPI).
+    const auto selected = [&](const char* rows) {
+      return !args.found("modelCost") && *sph::compiled::removedModel == '\0' &&
+             (!args.found("only") || args.value("only") == rows);
+    };
+    if (selected("end to end")) {
       fmt::print("\nwetDamBreak tutorial end to end (preProcess, sphFoam) in {}\n",
                  (output / "endToEnd").string());
       std::fflush(stdout);
@@ -311,6 +372,13 @@ int main(int argc, char** argv) {
         sph::io::writeFileAtomically(output / "endToEnd.csv", endToEndCsv(row));
         md += endToEndMarkdown(row);
       }
+    }
+    if (selected("scaling")) {
+#ifdef SPH_MPIEXEC
+      if (!runScalingRows(quick, root, output, binDir, SPH_MPIEXEC, md)) failed = true;
+#else
+      fmt::print("\nStrong scaling: not run (this sphBench was built without MPI)\n");
+#endif
     }
     sph::io::writeFileAtomically(output / "results.csv", csv);
     sph::io::writeFileAtomically(output / "results.md", md);

@@ -166,6 +166,9 @@ add_subdirectory(scripts)
 # reference images of case/baselines (label "tutorial", in the default run).
 sph_case_test(tutorialsTest tutorialsTest.cpp LABEL tutorial)
 target_link_libraries(tutorialsTest PRIVATE VTK::IOImage VTK::ImagingCore)
+if(SPHFOAM_MPI)  # and a tutorial's Allrun made parallel
+  target_compile_definitions(tutorialsTest PRIVATE SPH_MPI=1)
+endif()
 
 # The published figures against the tests' records (label "evidence", after every other label:
 # CI runs it last; tests/evidence/checkEvidence.py says what it checks).

@@ -150,8 +150,8 @@ class TutorialRun {
   // `textEdits` run first, on the dictionaries as shipped (Case::set rewrites a dictionary in
   // its own layout).
   TutorialRun(const std::string& tutorial, double endTime,
-              const std::function<void(const Case&)>& textEdits = {})
-      : tutorial_(tutorial), case_(tutorial, "tutorials/" + tutorial) {
+              const std::function<void(const Case&)>& textEdits = {}, const std::string& copy = "")
+      : tutorial_(tutorial), case_(tutorial, "tutorials/" + (copy.empty() ? tutorial : copy)) {
     if (textEdits) textEdits(case_);
     case_.set("system/controlDict", "endTime", fmt::format("{}", endTime));
   }
@@ -204,6 +204,41 @@ TEST(Tutorials, WetDamBreak) {
   EXPECT_GT(wrongTime, imageTolerance);
   t.allcleanRestoresTheTutorial();
 }
+
+#ifdef SPH_MPI
+// A tutorial's Allrun runs in parallel with one edit (tutorials/wetDamBreak/README.md): its
+// sphFoam line made decomposePar, runParallel sphFoam and reconstructPar, with the tutorial's
+// own system/decomposeParDict (2 ranks, RCB, rebalanced). To 0.3 s: every written time the
+// serial Allrun's bytes, the function objects' tables the same but for their headers (which
+// name the case), the picture the serial one's reference; Allclean removes the processor
+// directories too.
+TEST(Tutorials, WetDamBreakAllrunInParallel) {
+  TutorialRun serial("wetDamBreak", 0.3, {}, "wetDamBreak_serialBesideParallel");
+  TutorialRun parallel("wetDamBreak", 0.3, {}, "wetDamBreak_parallel");
+  parallel.c().replace("Allrun", "runApplication sphFoam\n",
+                       "runApplication decomposePar && runParallel sphFoam && runApplication reconstructPar\n");
+  serial.allrun();
+  parallel.allrun();
+  EXPECT_NE(readText(parallel / "log.sphFoam").find("Parallel: 2 ranks"), std::string::npos);
+  const auto times = serial.c().times();
+  ASSERT_EQ(times.size(), 31u);
+  for (const auto& t : times)
+    EXPECT_TRUE(readText(parallel / (t.name + "/particles.vtp")) == readText(serial / (t.name + "/particles.vtp")))
+        << t.name << ": not the serial Allrun's particles";
+  const auto withoutComments = [](const std::string& text) {
+    std::string data;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind('#', 0) != 0) data += line + "\n";
+    return data;
+  };
+  for (const char* table : {"postProcessing/waveFront/0/waveFront.dat", "postProcessing/probes/0/p",
+                            "postProcessing/energy/0/energy.dat"})
+    EXPECT_EQ(withoutComments(readText(parallel / table)), withoutComments(readText(serial / table))) << table;
+  expectMatchesBaseline(parallel / "postProcessing/render/0.3.png", "wetDamBreak_render_0.3");
+  parallel.allcleanRestoresTheTutorial();
+}
+#endif
 
 TEST(Tutorials, DryDamBreak) {
   TutorialRun t("dryDamBreak", 0.2);

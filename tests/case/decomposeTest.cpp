@@ -147,6 +147,7 @@ TEST(DecomposePar, BlockRoundTripIsBitwiseIn3D) {
 // 1, and not one file of the case changed.
 TEST(DecomposePar, BadInputIsOneLineAndChangesNoFile) {
   Case c("wetDamBreak", "decompose_badInput");
+  fs::remove(c.dir() / "system" / "decomposeParDict");  // the tutorial ships one: a case without
   c.runUntil(0.02, 0.01);
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   ASSERT_EQ(c.run("sphFoam").exitCode, 0);

@@ -19,7 +19,7 @@ import math
 SCHEMES = [("today: 2 passes deep, all pairs", 6.77, 1, True),
            ("2 passes deep, neighbours only", 6.77, 1, False),
            ("1 pass deep, twice a step, neighbours only", 3.64, 2, False)]
-RECORD = {2: 96, 3: 128}  # bytes a halo particle travels in (Travelling<Dim>, padded)
+RECORD = {2: 40, 3: 56}  # bytes a halo particle's refresh sends: position, velocity, density
 REDUCTIONS = 7        # allreduces a step (3 limits, breakdown, displacement, counts, power)
 # Measured on this machine (doc/parallel.md 2.4, one thread): seconds per particle-step.
 COST = {2: 6.45 / (15571 * 1409), 3: 8.06 / (29464 * 469)}

@@ -308,10 +308,13 @@ class ParallelRun {
               wall > 0 ? particleSteps / wall : 0.0);
     const long steps = runTime.timeIndex() - firstStep;
     const double halo = world_.sum(static_cast<std::int64_t>(haloReceived_));
+    const double refreshed = world_.sum(static_cast<std::int64_t>(refreshBytes_)), refreshes = world_.max(static_cast<double>(refreshes_));
     log::info("Halo: {:.4g} particles a step over all ranks ({:.3g} per particle owned), in {} "
-              "messages a step; {} repartitions (migration and new halos, twice the messages)",
+              "messages a step, a refresh {:.4g} bytes ({} a particle: its state); {} "
+              "repartitions (migration and new halos, twice the messages)",
               steps > 0 ? halo / steps : 0.0, steps > 0 && particles > 0 ? halo / steps / particles : 0.0,
-              world_.size() * (world_.size() - 1), partitions_);
+              world_.size() * (world_.size() - 1), refreshes > 0 ? refreshed / refreshes : 0.0,
+              haloRefreshRecord(), partitions_);
     if (decomposition_.rebalanceImbalance > 0)
       log::info("Rebalanced {} times (imbalance over {}; postProcessing/balance)", rebalances_,
                 decomposition_.rebalanceImbalance);
@@ -555,8 +558,15 @@ class ParallelRun {
       for (std::size_t i : lists[b]) sendIds_[b].push_back(own_.id[i]);
     }
     ParticleSet<Dim> local = own_;
-    for (const auto& message : world_.exchange(to)) append(local, message, withGhosts_);
-    haloReceived_ += static_cast<double>(local.size() - own_.size());
+    const auto from = world_.exchange(to);
+    receivedIds_.assign(boxes_.size(), {});
+    for (std::size_t b = 0; b < from.size(); ++b) {
+      const std::size_t first = local.size();
+      append(local, from[b], withGhosts_);
+      receivedIds_[b].assign(local.id.begin() + static_cast<long>(first), local.id.end());
+    }
+    haloCount_ = local.size() - own_.size();
+    haloReceived_ += static_cast<double>(haloCount_);
     ++partitions_;
     std::vector<std::uint8_t> counted(local.size(), 0);
     std::fill(counted.begin(), counted.begin() + static_cast<long>(own_.size()), 1);
@@ -592,25 +602,57 @@ class ParallelRun {
     return total > 0 ? most * world_.size() / total : 1.0;
   }
 
-  // The halo's states of now, from their owners (the same particles since the partition).
+  // Bytes of a halo particle's refresh: position, velocity, density (and the reference position
+  // with a periodic axis).
+  std::size_t haloRefreshRecord() const {
+    const auto& axes = setup_.domain.periodic;
+    const bool periodic = std::find(axes.begin(), axes.end(), true) != axes.end();
+    return (2 * Dim + 1 + (periodic ? Dim : 0)) * sizeof(double);
+  }
+
+  // The halo's states of now, from their owners (the same particles since the partition, in
+  // the order sent then): position, velocity and density, and the reference position where a
+  // periodic axis may wrap it; nothing else changes between partitions.
   void refreshHalo() {
     const ParticleSet<Dim>& p = sim_->particles();
     for (std::size_t i = 0; i < p.size(); ++i) indexOfId_[static_cast<std::size_t>(p.id[i])] = static_cast<std::uint32_t>(i);
+    const std::size_t stride = haloRefreshRecord() / sizeof(double);
+    const bool periodic = stride > 2 * Dim + 1;
     std::vector<std::vector<std::byte>> to(boxes_.size());
-    std::vector<std::size_t> indices;
+    std::vector<double> states;
     for (std::size_t b = 0; b < boxes_.size(); ++b) {
-      indices.clear();
-      for (std::int64_t id : sendIds_[b]) indices.push_back(indexOfId_[static_cast<std::size_t>(id)]);
-      to[b] = pack(p, indices);
+      states.resize(sendIds_[b].size() * stride);
+      double* out = states.data();
+      for (std::int64_t id : sendIds_[b]) {
+        const std::size_t i = indexOfId_[static_cast<std::size_t>(id)];
+        for (int a = 0; a < Dim; ++a) *out++ = p.position[i][a];
+        for (int a = 0; a < Dim; ++a) *out++ = p.velocity[i][a];
+        *out++ = p.density[i];
+        if (periodic)
+          for (int a = 0; a < Dim; ++a) *out++ = p.referencePosition[i][a];
+      }
+      to[b].resize(states.size() * sizeof(double));
+      if (!states.empty()) std::memcpy(to[b].data(), states.data(), to[b].size());
     }
-    for (const auto& message : world_.exchange(to)) {
-      ParticleSet<Dim> states;
-      append(states, message, withGhosts_);
-      for (std::size_t k = 0; k < states.size(); ++k)
-        sim_->overwriteState(indexOfId_[static_cast<std::size_t>(states.id[k])], states.position[k],
-                             states.referencePosition[k], states.velocity[k], states.density[k]);
+    const auto from = world_.exchange(to);
+    ++refreshes_;
+    for (std::size_t b = 0; b < from.size(); ++b) {
+      refreshBytes_ += from[b].size();
+      states.resize(from[b].size() / sizeof(double));
+      if (!states.empty()) std::memcpy(states.data(), from[b].data(), states.size() * sizeof(double));
+      const double* in = states.data();
+      for (std::int64_t id : receivedIds_[b]) {
+        const std::size_t i = indexOfId_[static_cast<std::size_t>(id)];
+        Vec<Dim> x, v, reference = p.referencePosition[i];
+        for (int a = 0; a < Dim; ++a) x[a] = *in++;
+        for (int a = 0; a < Dim; ++a) v[a] = *in++;
+        const double rho = *in++;
+        if (periodic)
+          for (int a = 0; a < Dim; ++a) reference[a] = *in++;
+        sim_->overwriteState(i, x, reference, v, rho);
+      }
     }
-    haloReceived_ += static_cast<double>(p.size()) - static_cast<double>(ownCount());
+    haloReceived_ += static_cast<double>(haloCount_);
   }
 
   std::size_t ownCount() const {
@@ -745,6 +787,10 @@ class ParallelRun {
   double margin_ = 0.0;        // halo depth beyond the step's reach: how far particles may move
   bool repartitionDue_ = true;
   std::vector<std::vector<std::int64_t>> sendIds_;  // per rank: the ids of its halo from here
+  std::vector<std::vector<std::int64_t>> receivedIds_;  // per rank: the ids of this rank's halo from it
+  std::size_t haloCount_ = 0;                           // the local set's halo particles
+  std::size_t refreshBytes_ = 0;                        // received by this rank's halo refreshes
+  long refreshes_ = 0;
   std::vector<std::uint32_t> indexOfId_;            // id -> index in the local set
   std::vector<Vec<Dim>> anchor_;                    // id -> position at the last partition
   TimeWriter writer_;

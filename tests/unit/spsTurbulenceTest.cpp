@@ -101,3 +101,33 @@ TEST(SpsTurbulence, ParabolicProfileWithWendland2D) {
 }
 
 }  // namespace
+
+namespace {
+
+// The largest eddy viscosity (the viscous step limit's) is over the counted particles only: a
+// parallel run's halo, whose outer layers miss neighbours, must not set its step. In the
+// parabolic profile the shear grows with z; counting the lower half only, the largest is the
+// lower half's own, below the whole block's.
+TEST(SpsTurbulence, LargestEddyViscosityIsOverTheCountedParticles) {
+  constexpr double a = 50.0;
+  Block<2> b(0.2, [](const Vec<2>& x) { return Vec<2>(a * x[1] * x[1], 0.0); });
+  SpsTurbulence<2> sps(KernelType::cubicSpline, h, coefficients);
+  Rates<2> r;
+  r.resize(b.p.size(), false);
+  sps(b.state, b.p.kind, b.list, r);
+  const double all = sps.maxEddyViscosity();
+  double zMid = 0.0;
+  for (const Vec<2>& x : b.p.position) zMid = std::max(zMid, 0.5 * x[1]);
+  std::vector<std::uint8_t> counted(b.p.size());
+  double expected = 0.0;
+  for (std::size_t i = 0; i < b.p.size(); ++i) {
+    counted[i] = b.p.position[i][1] < zMid;
+    if (counted[i] && b.p.kind[i] == Kind::fluid)
+      expected = std::max(expected, SpsTurbulence<2>::eddyViscosity(sps.velocityGradient(i), coefficients));
+  }
+  sps(b.state, b.p.kind, b.list, r, counted.data());
+  EXPECT_EQ(sps.maxEddyViscosity(), expected);
+  EXPECT_LT(sps.maxEddyViscosity(), 0.75 * all);
+}
+
+}  // namespace

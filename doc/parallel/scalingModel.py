@@ -13,11 +13,12 @@ library only; prints the tables that doc/parallel.md section 3 quotes.
 import math
 
 # Exchange schemes: (label, halo selection radius in dx, halo refreshes a step, all pairs).
-# Today: a halo two passes deep (the step's two evaluations), refreshed once a step, a message
-# between every pair of ranks (empty ones too). The halo of one pass, refreshed before each
-# evaluation, to neighbours only: R = (2h + skin) + skin = 3.64 dx, two refreshes.
-SCHEMES = [("today: 2 passes deep, all pairs", 6.77, 1, True),
-           ("2 passes deep, neighbours only", 6.77, 1, False),
+# Today: a halo two passes deep (the step's two evaluations), refreshed once a step between
+# neighbours only (Communicator::exchangeKnown); until 2026-12-25 a message went between every
+# pair of ranks (empty ones too). The halo of one pass, refreshed before each evaluation:
+# R = (2h + skin) + skin = 3.64 dx, two refreshes.
+SCHEMES = [("2 passes deep, all pairs (before)", 6.77, 1, True),
+           ("today: 2 passes deep, neighbours only", 6.77, 1, False),
            ("1 pass deep, twice a step, neighbours only", 3.64, 2, False)]
 RECORD = {2: 40, 3: 56}  # bytes a halo particle's refresh sends: position, velocity, density
 REDUCTIONS = 7        # allreduces a step (3 limits, breakdown, displacement, counts, power)

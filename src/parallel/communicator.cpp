@@ -103,4 +103,33 @@ std::vector<std::vector<std::byte>> Communicator::exchange(
   return from;
 }
 
+std::vector<std::vector<std::byte>> Communicator::exchangeKnown(
+    const std::vector<std::vector<std::byte>>& to, const std::vector<std::size_t>& fromSizes) const {
+  const auto n = static_cast<std::size_t>(size_);
+  if (to.size() != n || fromSizes.size() != n)
+    throw std::logic_error(fmt::format("exchangeKnown: {} messages and {} sizes for {} ranks",
+                                       to.size(), fromSizes.size(), n));
+  std::vector<std::vector<std::byte>> from(n);
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * n);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (fromSizes[r] > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
+        to[r].size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      throw std::length_error("exchangeKnown: a message of more than 2 GiB");
+    from[r].resize(fromSizes[r]);
+    if (fromSizes[r] == 0) continue;
+    requests.emplace_back();
+    MPI_Irecv(from[r].data(), static_cast<int>(fromSizes[r]), MPI_BYTE, static_cast<int>(r), 1,
+              MPI_COMM_WORLD, &requests.back());
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    if (to[r].empty()) continue;
+    requests.emplace_back();
+    MPI_Isend(to[r].data(), static_cast<int>(to[r].size()), MPI_BYTE, static_cast<int>(r), 1,
+              MPI_COMM_WORLD, &requests.back());
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  return from;
+}
+
 }  // namespace sph::parallel

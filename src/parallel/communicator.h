@@ -37,6 +37,12 @@ class Communicator {
   // Sends to[r] to rank r (to itself too) and returns what each rank sent to this one, in
   // rank order. Every rank must call it, with size() messages (empty ones allowed).
   std::vector<std::vector<std::byte>> exchange(const std::vector<std::vector<std::byte>>& to) const;
+  // The same where this rank knows what it receives (fromSizes[r] bytes from rank r: a halo
+  // refresh, sized at the last repartition): no collective, and only non-empty messages travel,
+  // so a rank exchanges with its neighbours alone. Every rank must call it, with sizes that
+  // match what the others send.
+  std::vector<std::vector<std::byte>> exchangeKnown(const std::vector<std::vector<std::byte>>& to,
+                                                    const std::vector<std::size_t>& fromSizes) const;
 
  private:
   int rank_ = 0, size_ = 1;

@@ -308,13 +308,15 @@ class ParallelRun {
               wall > 0 ? particleSteps / wall : 0.0);
     const long steps = runTime.timeIndex() - firstStep;
     const double halo = world_.sum(static_cast<std::int64_t>(haloReceived_));
-    const double refreshed = world_.sum(static_cast<std::int64_t>(refreshBytes_)), refreshes = world_.max(static_cast<double>(refreshes_));
-    log::info("Halo: {:.4g} particles a step over all ranks ({:.3g} per particle owned), in {} "
-              "messages a step, a refresh {:.4g} bytes ({} a particle: its state); {} "
-              "repartitions (migration and new halos, twice the messages)",
+    const double refreshed = world_.sum(static_cast<std::int64_t>(refreshBytes_)),
+                 refreshes = world_.max(static_cast<double>(refreshes_)),
+                 messages = static_cast<double>(world_.sum(static_cast<std::int64_t>(refreshMessages_)));
+    log::info("Halo: {:.4g} particles a step over all ranks ({:.3g} per particle owned); a refresh "
+              "{:.4g} messages (between neighbours) of {:.4g} bytes in all ({} a particle: its "
+              "state); {} repartitions (migration and new halos: {} messages each, every pair)",
               steps > 0 ? halo / steps : 0.0, steps > 0 && particles > 0 ? halo / steps / particles : 0.0,
-              world_.size() * (world_.size() - 1), refreshes > 0 ? refreshed / refreshes : 0.0,
-              haloRefreshRecord(), partitions_);
+              refreshes > 0 ? messages / refreshes : 0.0, refreshes > 0 ? refreshed / refreshes : 0.0,
+              haloRefreshRecord(), partitions_, 2 * world_.size() * (world_.size() - 1));
     if (decomposition_.rebalanceImbalance > 0)
       log::info("Rebalanced {} times (imbalance over {}; postProcessing/balance)", rebalances_,
                 decomposition_.rebalanceImbalance);
@@ -634,7 +636,12 @@ class ParallelRun {
       to[b].resize(states.size() * sizeof(double));
       if (!states.empty()) std::memcpy(to[b].data(), states.data(), to[b].size());
     }
-    const auto from = world_.exchange(to);
+    std::vector<std::size_t> sizes(boxes_.size());
+    for (std::size_t b = 0; b < sizes.size(); ++b) {
+      sizes[b] = receivedIds_[b].size() * stride * sizeof(double);
+      refreshMessages_ += b != static_cast<std::size_t>(world_.rank()) && !to[b].empty();
+    }
+    const auto from = world_.exchangeKnown(to, sizes);  // to and from the neighbours alone
     ++refreshes_;
     for (std::size_t b = 0; b < from.size(); ++b) {
       refreshBytes_ += from[b].size();
@@ -791,6 +798,7 @@ class ParallelRun {
   std::size_t haloCount_ = 0;                           // the local set's halo particles
   std::size_t refreshBytes_ = 0;                        // received by this rank's halo refreshes
   long refreshes_ = 0;
+  long refreshMessages_ = 0;  // sent by this rank's refreshes, to other ranks
   std::vector<std::uint32_t> indexOfId_;            // id -> index in the local set
   std::vector<Vec<Dim>> anchor_;                    // id -> position at the last partition
   TimeWriter writer_;

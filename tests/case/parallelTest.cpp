@@ -54,6 +54,10 @@ TEST(Parallel, WetBedEqualsTheSerialRunBitForBitOnOneToFourRanks) {
     const int ranks = n[0] * n[1] * n[2];
     const RunResult r = expectParallelRunIsSerial(start, serial, n, "parallel_wetBed");
     EXPECT_NE(r.output.find(fmt::format("Parallel: {} ranks, 4535 particles", ranks)), std::string::npos) << r.output;
+    // A refresh travels between neighbours only: along one axis, each box to the one beside it
+    // (the boxes are wider than the halo).
+    if (n[1] * n[2] == 1)
+      EXPECT_NE(r.output.find(fmt::format("a refresh {} messages", 2 * (ranks - 1))), std::string::npos) << r.output;
     // Only rank 0 prints: one banner.
     EXPECT_EQ(r.output.find("Application : sphFoam", r.output.find("Application : sphFoam") + 1),
               std::string::npos) << ranks << " ranks";

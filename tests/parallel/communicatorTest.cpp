@@ -1,6 +1,6 @@
 // The ranks' communicator and the halo and migration rules of doc/parallel.md section 2, run
 // under mpirun with 1 to 4 ranks (tests/CMakeLists.txt: MpiRanks.*): reductions give every rank
-// the serial run's bits; each rank receives exactly the particles within the halo radius of
+// the serial run's bits; messages reach every rank, or only the neighbours of a halo refresh; each rank receives exactly the particles within the halo radius of
 // its box, and after a move exactly those its box owns.
 #include <gtest/gtest.h>
 
@@ -101,6 +101,27 @@ TEST(Communicator, ExchangeDeliversEveryMessageFromEveryRank) {
 
 // Each rank keeps the particles its box owns, sends each other rank those within the radius of
 // its box, and so holds exactly the particles of the other boxes within the radius of its own.
+// A halo refresh's exchange: each rank sends only to the next ranks (a ring, one or two
+// neighbours), sizes known on both sides; the messages arrive intact, the others stay empty,
+// and an exchange() after it is not confused by it.
+TEST(Communicator, ExchangeKnownDeliversTheMessagesBetweenNeighboursOnly) {
+  const auto n = static_cast<std::size_t>(world->size());
+  const auto self = static_cast<std::size_t>(world->rank());
+  const std::size_t next = (self + 1) % n, previous = (self + n - 1) % n;
+  std::vector<std::vector<std::byte>> to(n);
+  to[next].assign(self + 5, static_cast<std::byte>(self));
+  std::vector<std::size_t> sizes(n, 0);
+  sizes[previous] = previous + 5;
+  const auto from = world->exchangeKnown(to, sizes);
+  for (std::size_t r = 0; r < n; ++r) {
+    EXPECT_EQ(from[r].size(), sizes[r]) << "from " << r;
+    for (std::byte b : from[r]) EXPECT_EQ(b, static_cast<std::byte>(r)) << "from " << r;
+  }
+  std::vector<std::vector<std::byte>> all(n, std::vector<std::byte>(2, static_cast<std::byte>(self)));
+  const auto back = world->exchange(all);
+  for (std::size_t r = 0; r < n; ++r) EXPECT_EQ(back[r], std::vector<std::byte>(2, static_cast<std::byte>(r)));
+}
+
 TEST(Halo, EachRankReceivesExactlyTheParticlesWithinTheRadiusOfItsBox) {
   const double dx = 0.02, radius = 2.6 * dx * 1.2;  // a Wendland support of h = 1.3 dx, skin
   const std::vector<Particle> all = cloud(dx);

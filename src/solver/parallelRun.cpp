@@ -133,18 +133,18 @@ std::string fromRankZero(const parallel::Communicator& world, const std::string&
   return std::string(reinterpret_cast<const char*>(message.data()), message.size());
 }
 
-// How many passes over neighbours a step makes, each reading what the one before computed:
-// each evaluation of the time scheme its interaction (SPS: the stress, then its divergence),
-// and before it mDBC's boundary densities (read from the water at the ghost nodes); particle
-// shifting's concentration gradient; then the put-back of noPenetration and the Shepard
-// filter. An owned particle's step reads particles that many supports and skins away
-// (doc/parallel.md 2.4).
+// How many passes over neighbours a step makes after the halo's last refresh, each reading
+// what the one before computed. The halo is refreshed at the step's start and again, with the
+// predicted state, before its second evaluation; from there: the evaluation's interaction (SPS:
+// the stress, then its divergence) and before it mDBC's boundary densities (read from the water
+// at the ghost nodes); particle shifting's concentration gradient; then the put-back of
+// noPenetration and the Shepard filter. An owned particle's step reads particles that many
+// supports and skins away (doc/parallel.md 2.4).
 int haloPasses(const ModelSettings& models) {
   const int perEvaluation = 1 + (models.boundary == BoundaryModel::mDBC ? 1 : 0) +
                             (models.turbulence == TurbulenceModel::sps ? 1 : 0);
-  return Simulation<2>::Integrator::evaluationsPerStep * perEvaluation +
-         (models.shifting == ShiftingModel::fickian ? 1 : 0) + (models.noPenetration ? 1 : 0) +
-         (models.shepard ? 1 : 0);
+  return perEvaluation + (models.shifting == ShiftingModel::fickian ? 1 : 0) +
+         (models.noPenetration ? 1 : 0) + (models.shepard ? 1 : 0);
 }
 
 // The bodies with moving particles on any rank.
@@ -208,10 +208,10 @@ class ParallelRun {
     // Every pass over neighbours within a step reaches a support plus the skin further.
     passes_ = haloPasses(in_.models);
     haloRadius_ = passes_ * (2.0 * h_ + start.neighbourList().skin());
-    if (in_.models.boundary == BoundaryModel::mDBC) {  // each evaluation reads the water at ghost nodes
+    if (in_.models.boundary == BoundaryModel::mDBC) {  // the evaluation reads the water at ghost nodes
       double ghost = 0.0;
       for (const Vec<Dim>& g : own_.ghostOffset) ghost = std::max(ghost, g.norm());
-      haloRadius_ += Simulation<Dim>::Integrator::evaluationsPerStep * world_.max(ghost);
+      haloRadius_ += world_.max(ghost);
     }
     margin_ = start.neighbourList().skin();
     std::int64_t maxId = 0;
@@ -311,12 +311,13 @@ class ParallelRun {
     const double refreshed = world_.sum(static_cast<std::int64_t>(refreshBytes_)),
                  refreshes = world_.max(static_cast<double>(refreshes_)),
                  messages = static_cast<double>(world_.sum(static_cast<std::int64_t>(refreshMessages_)));
-    log::info("Halo: {:.4g} particles a step over all ranks ({:.3g} per particle owned); a refresh "
-              "{:.4g} messages (between neighbours) of {:.4g} bytes in all ({} a particle: its "
-              "state); {} repartitions (migration and new halos: {} messages each, every pair)",
+    log::info("Halo: {:.4g} particles a step over all ranks ({:.3g} per particle owned); two refreshes "
+              "a step (at its start and before its second evaluation), each {:.4g} messages (between "
+              "neighbours) of {:.4g} bytes in all ({} a particle: its state); {} repartitions "
+              "(migration and new halos: {} messages each, every pair)",
               steps > 0 ? halo / steps : 0.0, steps > 0 && particles > 0 ? halo / steps / particles : 0.0,
               refreshes > 0 ? messages / refreshes : 0.0, refreshes > 0 ? refreshed / refreshes : 0.0,
-              haloRefreshRecord(), partitions_, 2 * world_.size() * (world_.size() - 1));
+              haloRefreshRecord(false), partitions_, 2 * world_.size() * (world_.size() - 1));
     if (decomposition_.rebalanceImbalance > 0)
       log::info("Rebalanced {} times (imbalance over {}; postProcessing/balance)", rebalances_,
                 decomposition_.rebalanceImbalance);
@@ -578,6 +579,7 @@ class ParallelRun {
     if (sim_ && stepped_) ownBeforeRepartition_ = countedOf(sim_->previousState());
     sim_.emplace(setup(), std::move(local), time_, stepIndex_);
     sim_->countOnly(std::move(counted));
+    sim_->beforeMidStepEvaluation([this](auto& x, auto& v, auto& rho) { refreshPredicted(x, v, rho); });
     stepped_ = false;
     repartitionDue_ = false;
   }
@@ -604,22 +606,52 @@ class ParallelRun {
     return total > 0 ? most * world_.size() / total : 1.0;
   }
 
-  // Bytes of a halo particle's refresh: position, velocity, density (and the reference position
-  // with a periodic axis).
-  std::size_t haloRefreshRecord() const {
+  bool periodic() const {
     const auto& axes = setup_.domain.periodic;
-    const bool periodic = std::find(axes.begin(), axes.end(), true) != axes.end();
-    return (2 * Dim + 1 + (periodic ? Dim : 0)) * sizeof(double);
+    return std::find(axes.begin(), axes.end(), true) != axes.end();
   }
 
-  // The halo's states of now, from their owners (the same particles since the partition, in
-  // the order sent then): position, velocity and density, and the reference position where a
-  // periodic axis may wrap it; nothing else changes between partitions.
+  // Bytes of a halo particle's refresh: position, velocity, density (and the reference position
+  // at the step's start with a periodic axis).
+  std::size_t haloRefreshRecord(bool withReference) const {
+    return (2 * Dim + 1 + (withReference ? Dim : 0)) * sizeof(double);
+  }
+
+  // The halo's states of now, from their owners (the same particles since the partition):
+  // position, velocity and density, and the reference position where a periodic axis may wrap
+  // it; nothing else changes between partitions.
   void refreshHalo() {
     const ParticleSet<Dim>& p = sim_->particles();
+    const bool withReference = periodic();
+    exchangeHaloStates(p.position, p.velocity, p.density, withReference ? &p.referencePosition : nullptr,
+                       [&](std::size_t i, const Vec<Dim>& x, const Vec<Dim>& v, double rho, const Vec<Dim>* reference) {
+                         sim_->overwriteState(i, x, reference ? *reference : p.referencePosition[i], v, rho);
+                       });
+    haloReceived_ += static_cast<double>(haloCount_);
+  }
+
+  // Before the step's second evaluation: the halo's predicted states from their owners, so that
+  // the halo need reach only what the step does after it (haloPasses).
+  void refreshPredicted(std::vector<Vec<Dim>>& x, std::vector<Vec<Dim>>& v, std::vector<double>& rho) {
+    exchangeHaloStates(x, v, rho, nullptr,
+                       [&](std::size_t i, const Vec<Dim>& xi, const Vec<Dim>& vi, double rhoi, const Vec<Dim>*) {
+                         x[i] = xi;
+                         v[i] = vi;
+                         rho[i] = rhoi;
+                       });
+  }
+
+  // Sends the state (x, v, rho, and reference if given; arrays in the local set's memory order)
+  // of this rank's particles in other ranks' halos, in the order of the last selection, and
+  // hands write(i, x, v, rho, reference) each state received for the halo: the sizes are known
+  // from the partition, so it travels between neighbours alone.
+  template <typename Write>
+  void exchangeHaloStates(const std::vector<Vec<Dim>>& x, const std::vector<Vec<Dim>>& v,
+                          const std::vector<double>& rho, const std::vector<Vec<Dim>>* reference,
+                          Write&& write) {
+    const ParticleSet<Dim>& p = sim_->particles();
     for (std::size_t i = 0; i < p.size(); ++i) indexOfId_[static_cast<std::size_t>(p.id[i])] = static_cast<std::uint32_t>(i);
-    const std::size_t stride = haloRefreshRecord() / sizeof(double);
-    const bool periodic = stride > 2 * Dim + 1;
+    const std::size_t stride = haloRefreshRecord(reference != nullptr) / sizeof(double);
     std::vector<std::vector<std::byte>> to(boxes_.size());
     std::vector<double> states;
     for (std::size_t b = 0; b < boxes_.size(); ++b) {
@@ -627,11 +659,11 @@ class ParallelRun {
       double* out = states.data();
       for (std::int64_t id : sendIds_[b]) {
         const std::size_t i = indexOfId_[static_cast<std::size_t>(id)];
-        for (int a = 0; a < Dim; ++a) *out++ = p.position[i][a];
-        for (int a = 0; a < Dim; ++a) *out++ = p.velocity[i][a];
-        *out++ = p.density[i];
-        if (periodic)
-          for (int a = 0; a < Dim; ++a) *out++ = p.referencePosition[i][a];
+        for (int a = 0; a < Dim; ++a) *out++ = x[i][a];
+        for (int a = 0; a < Dim; ++a) *out++ = v[i][a];
+        *out++ = rho[i];
+        if (reference)
+          for (int a = 0; a < Dim; ++a) *out++ = (*reference)[i][a];
       }
       to[b].resize(states.size() * sizeof(double));
       if (!states.empty()) std::memcpy(to[b].data(), states.data(), to[b].size());
@@ -641,7 +673,7 @@ class ParallelRun {
       sizes[b] = receivedIds_[b].size() * stride * sizeof(double);
       refreshMessages_ += b != static_cast<std::size_t>(world_.rank()) && !to[b].empty();
     }
-    const auto from = world_.exchangeKnown(to, sizes);  // to and from the neighbours alone
+    const auto from = world_.exchangeKnown(to, sizes);
     ++refreshes_;
     for (std::size_t b = 0; b < from.size(); ++b) {
       refreshBytes_ += from[b].size();
@@ -649,17 +681,15 @@ class ParallelRun {
       if (!states.empty()) std::memcpy(states.data(), from[b].data(), states.size() * sizeof(double));
       const double* in = states.data();
       for (std::int64_t id : receivedIds_[b]) {
-        const std::size_t i = indexOfId_[static_cast<std::size_t>(id)];
-        Vec<Dim> x, v, reference = p.referencePosition[i];
-        for (int a = 0; a < Dim; ++a) x[a] = *in++;
-        for (int a = 0; a < Dim; ++a) v[a] = *in++;
-        const double rho = *in++;
-        if (periodic)
-          for (int a = 0; a < Dim; ++a) reference[a] = *in++;
-        sim_->overwriteState(i, x, reference, v, rho);
+        Vec<Dim> xi, vi, ri;
+        for (int a = 0; a < Dim; ++a) xi[a] = *in++;
+        for (int a = 0; a < Dim; ++a) vi[a] = *in++;
+        const double rhoi = *in++;
+        if (reference)
+          for (int a = 0; a < Dim; ++a) ri[a] = *in++;
+        write(indexOfId_[static_cast<std::size_t>(id)], xi, vi, rhoi, reference ? &ri : nullptr);
       }
     }
-    haloReceived_ += static_cast<double>(haloCount_);
   }
 
   std::size_t ownCount() const {

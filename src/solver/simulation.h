@@ -2,6 +2,7 @@
 // The physics of one run: the particle state, the selected models and the time scheme. The
 // time loop (run control, writing, signals) drives it through evaluate() and advance().
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -200,7 +201,8 @@ class Simulation {
     setup_.boundaries.posesAt(time_ + 0.5 * dt, halfPoses_);
     setup_.boundaries.posesAt(end, endPoses_);
     integrator_.advance(particles_, ratesNow_, dt, {halfPoses_, endPoses_, setup_.boundaries.rho0},
-                        [this](const auto& x, const auto& v, const auto& rho, Rates<Dim>& rates) {
+                        [this](auto& x, auto& v, auto& rho, Rates<Dim>& rates) {
+                          if (beforeMidStep_) beforeMidStep_(x, v, rho);  // once a step: no cost
                           evaluateAt(x, v, rho, halfPoses_, rates);
                         });
     // Work of the moving boundaries over the step: their power at the half-step state (the last
@@ -361,6 +363,10 @@ class Simulation {
   // its own; only those enter the time step limits, the breakdown check, the density range, the
   // speeds and the boundary power. Before the first evaluate().
   void countOnly(std::vector<std::uint8_t> counted) { counted_ = std::move(counted); }
+  // Called with the predicted state (in the particles' memory order) before the step's second
+  // evaluation: a parallel run refreshes its halo's entries there (doc/parallel.md 2.4).
+  using MidStepHook = std::function<void(std::vector<Vec<Dim>>& x, std::vector<Vec<Dim>>& v, std::vector<double>& rho)>;
+  void beforeMidStepEvaluation(MidStepHook hook) { beforeMidStep_ = std::move(hook); }
   bool counts(std::size_t i) const { return counted_.empty() || counted_[i] != 0; }
   // A halo particle's state of now, from the rank that owns it (between steps).
   void overwriteState(std::size_t i, const Vec<Dim>& x, const Vec<Dim>& reference, const Vec<Dim>& v,
@@ -523,6 +529,7 @@ class Simulation {
   double boundaryWork_ = 0.0;
   ExactSum lastPower_;  // the moving boundaries' power over the last step (counted ones)
   std::vector<std::uint8_t> counted_;  // empty: every particle counts (see countOnly)
+  MidStepHook beforeMidStep_;          // unset in a serial run
   PhaseClock phases_;
   double time_;
   long stepIndex_;

@@ -57,7 +57,7 @@ TEST(Parallel, WetBedEqualsTheSerialRunBitForBitOnOneToFourRanks) {
     // A refresh travels between neighbours only: along one axis, each box to the one beside it
     // (the boxes are wider than the halo).
     if (n[1] * n[2] == 1)
-      EXPECT_NE(r.output.find(fmt::format("a refresh {} messages", 2 * (ranks - 1))), std::string::npos) << r.output;
+      EXPECT_NE(r.output.find(fmt::format("each {} messages", 2 * (ranks - 1))), std::string::npos) << r.output;
     // Only rank 0 prints: one banner.
     EXPECT_EQ(r.output.find("Application : sphFoam", r.output.find("Application : sphFoam") + 1),
               std::string::npos) << ranks << " ranks";

@@ -6,20 +6,21 @@ particle-step, plus its communication: the halo refresh (one message to each ran
 with, alpha each, and the halo's records over the bandwidth beta) and the step's reductions
 (about 7 allreduces of log2(P) latencies). Subdomains are the boxes of RCB on a cube of
 particles at spacing dx; a rank's halo is every particle within the selection radius
-R = 2 (2h + skin) + skin = 6.77 dx (h = 1.3 dx, skin 0.2 x 2h: parallelRun.cpp) outside its
-internal faces. The slowest rank (the most internal faces) sets the step. Python's standard
+R = (2h + skin) + skin = 3.64 dx (h = 1.3 dx, skin 0.2 x 2h: parallelRun.cpp) outside its
+internal faces (6.77 dx, two passes, before 2026-12-25). The slowest rank (the most internal faces) sets the step. Python's standard
 library only; prints the tables that doc/parallel.md section 3 quotes.
 """
 import math
 
 # Exchange schemes: (label, halo selection radius in dx, halo refreshes a step, all pairs).
-# Today: a halo two passes deep (the step's two evaluations), refreshed once a step between
-# neighbours only (Communicator::exchangeKnown); until 2026-12-25 a message went between every
-# pair of ranks (empty ones too). The halo of one pass, refreshed before each evaluation:
-# R = (2h + skin) + skin = 3.64 dx, two refreshes.
+# Today: the halo of one pass, refreshed at the step's start and with the predicted state
+# before its second evaluation, between neighbours only (Communicator::exchangeKnown):
+# R = (2h + skin) + skin = 3.64 dx, two refreshes. Until 2026-12-25: a halo two passes deep
+# (the step's two evaluations), R = 2 (2h + skin) + skin = 6.77 dx, refreshed once a step, a
+# message between every pair of ranks (empty ones too), then between neighbours only.
 SCHEMES = [("2 passes deep, all pairs (before)", 6.77, 1, True),
-           ("today: 2 passes deep, neighbours only", 6.77, 1, False),
-           ("1 pass deep, twice a step, neighbours only", 3.64, 2, False)]
+           ("2 passes deep, neighbours only (before)", 6.77, 1, False),
+           ("today: 1 pass deep, twice a step, neighbours only", 3.64, 2, False)]
 RECORD = {2: 40, 3: 56}  # bytes a halo particle's refresh sends: position, velocity, density
 REDUCTIONS = 7        # allreduces a step (3 limits, breakdown, displacement, counts, power)
 # Measured on this machine (doc/parallel.md 2.4, one thread): seconds per particle-step.

@@ -256,9 +256,10 @@ class ParallelRun {
     energy.begin(timeState());
     const std::int64_t particles = world_.sum(static_cast<std::int64_t>(own_.size()));
     log::info("Parallel: {} ranks, {} particles ({} on this rank, the most {}), halo {:.4g} m "
-              "({} passes of the support and skin a step)",
+              "({} pass{} of the support and skin after its refresh before the second evaluation)",
               world_.size(), particles, own_.size(),
-              static_cast<long>(world_.max(static_cast<double>(own_.size()))), haloRadius_, passes_);
+              static_cast<long>(world_.max(static_cast<double>(own_.size()))), haloRadius_, passes_,
+              passes_ == 1 ? "" : "es");
     runFunctionObjectsAtStart();
     log::info("Starting time loop at t = {} (step {})\n", runTime.value(), runTime.timeIndex());
     const auto wallStart = std::chrono::steady_clock::now();

@@ -26,11 +26,11 @@ TEST(ParallelTutorials, EveryTwoDimensionalTutorialRunsAsItsSerialRunOnThreeRank
 }
 
 // x periodic, one period of 20 columns: on 2 ranks each box is 10 columns wide and its halo
-// (2 passes of the support and skin, 5.8 columns) reaches across the seam; on 4 ranks (5 columns
-// each) across the next box too.
-TEST(ParallelTutorials, PeriodicPoiseuilleFlowOnTwoAndFourRanks) {
+// (a pass of the support and skin and the skin again, 3.6 columns) reaches across the seam; on
+// 8 ranks (2-3 columns each) across the next box too.
+TEST(ParallelTutorials, PeriodicPoiseuilleFlowOnTwoAndEightRanks) {
   const Prepared p = prepare("poiseuille2D", 0.1, "parallel_periodic");
-  for (const std::array<int, 3> n : {std::array{2, 1, 1}, {4, 1, 1}})
+  for (const std::array<int, 3> n : {std::array{2, 1, 1}, {8, 1, 1}})
     expectParallelRunIsSerial(p.start, p.serial, n, "parallel_periodic");
 }
 

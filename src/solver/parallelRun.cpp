@@ -634,12 +634,17 @@ class ParallelRun {
   // Before the step's second evaluation: the halo's predicted states from their owners, so that
   // the halo need reach only what the step does after it (haloPasses).
   void refreshPredicted(std::vector<Vec<Dim>>& x, std::vector<Vec<Dim>>& v, std::vector<double>& rho) {
+    const auto start = std::chrono::steady_clock::now();
     exchangeHaloStates(x, v, rho, nullptr,
                        [&](std::size_t i, const Vec<Dim>& xi, const Vec<Dim>& vi, double rhoi, const Vec<Dim>*) {
                          x[i] = xi;
                          v[i] = vi;
                          rho[i] = rhoi;
                        });
+    // Inside the step's computing time (advance): moved to the exchanges'.
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    exchangeSeconds_ += seconds;
+    computeSeconds_ -= seconds;
   }
 
   // Sends the state (x, v, rho, and reference if given; arrays in the local set's memory order)

@@ -1,7 +1,6 @@
 #include "study/scalingRun.h"
 
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -13,13 +12,6 @@ namespace fs = std::filesystem;
 namespace sph::study {
 
 namespace {
-
-std::string readWhole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Runs argv to copy/log.<app>; "" or what failed.
 std::string runLogged(const std::vector<std::string>& argv, const fs::path& copy,

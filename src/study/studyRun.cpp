@@ -17,14 +17,14 @@ namespace fs = std::filesystem;
 
 namespace sph::study {
 
-namespace {
-
 std::string readWhole(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
 }
+
+namespace {
 
 std::vector<std::string> splitWords(const std::string& text) {
   std::istringstream in(text);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "breakdownCases.h"
 #include "caseRunner.h"
 #include "core/dictionary.h"
 #include "postProcess/functionObject.h"
@@ -115,15 +116,11 @@ TEST(Outflow, UnknownSideIsRefusedWithTheKnownOnes) {
   EXPECT_FALSE(fs::exists(c.dir() / "0"));
 }
 
-// The time-step floor: a gate yanked at 60 m/s makes the stable step collapse (the approach
-// term h v.x/r^2 reaches ~80 m/s against c0 = 15.8 m/s) below the floor set here; sphFoam stops
-// as a breakdown naming the step, the floor and the particle that set it.
+// The time-step floor: a gate yanked at 60 m/s makes the stable step collapse below the floor
+// (collapsingStepCase); sphFoam stops as a breakdown naming the step, the floor and the particle
+// that set it.
 TEST(TimeStepFloor, CollapseIsABreakdownNamingTheParticle) {
-  Case c("wetDamBreak", "stepFloor");
-  c.runUntil(0.1, 0.01);
-  c.set("system/controlDict", "minDeltaT", "3e-5");  // a third of the still-water step 8.2e-5 s
-  c.set("constant/motionProperties", "gate.velocity", "[0, 0, 60]");
-  c.set("constant/motionProperties", "gate.startTime", "0.015");
+  Case c = collapsingStepCase("stepFloor");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult r = c.run("sphFoam");
   EXPECT_EQ(r.exitCode, 2) << r.errors;

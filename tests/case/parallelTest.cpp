@@ -16,6 +16,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPPolyDataReader.h>
 
+#include "breakdownCases.h"
 #include "caseRunner.h"
 #include "io/timeDirectories.h"
 #include "parallelCase.h"
@@ -224,22 +225,12 @@ TEST(Parallel, BreakdownsAreDiagnosedAsInTheSerialRun) {
     expectTheSerialRunsBreakdown(serial, Case(serial, "parallel_breakdown"), {3, 1, 1}, "a fixed step");
   }
   {
-    Case serial("wetDamBreak", "parallel_collapse_serial");
-    serial.runUntil(0.1, 0.01);
-    serial.set("system/controlDict", "functions", "{}");
-    serial.set("system/controlDict", "minDeltaT", "3e-5");
-    serial.set("constant/motionProperties", "gate.velocity", "[0, 0, 60]");
-    serial.set("constant/motionProperties", "gate.startTime", "0.015");
+    Case serial = collapsingStepCase("parallel_collapse_serial");  // function objects on
     ASSERT_EQ(serial.run("preProcess").exitCode, 0);
     expectTheSerialRunsBreakdown(serial, Case(serial, "parallel_collapse"), {2, 1, 1}, "a collapsed step");
   }
   {
-    Case serial("wetDamBreak", "parallel_energyGrowth_serial");
-    serial.set("system/preProcessDict", "dx", "0.01");
-    serial.runUntil(1.0, 0.02);
-    serial.set("system/controlDict", "functions", "{}");
-    serial.set("system/controlDict", "maxEnergyGrowth", "0.004");
-    serial.set("system/sphSchemes", "viscosity.model", "none");
+    Case serial = energyGrowthCase("parallel_energyGrowth_serial");
     ASSERT_EQ(serial.run("preProcess").exitCode, 0);
     expectTheSerialRunsBreakdown(serial, Case(serial, "parallel_energyGrowth"), {2, 1, 1}, "energy growth");
   }

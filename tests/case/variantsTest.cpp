@@ -6,6 +6,7 @@
 #include <regex>
 #include <sstream>
 
+#include "breakdownCases.h"
 #include "caseRunner.h"
 
 namespace sph::test {
@@ -130,18 +131,12 @@ TEST(Breakdown, StopsWithExitCodeTwoAndKeepsTheLastGoodState) {
   EXPECT_GT(good.size(), 4000u);
 }
 
-// Energy growth is a breakdown too. Without any dissipation the wet bed (dx = 0.01) gains
-// energy from t = 0.5 s on (0.56 J/m by 1.0 s: 1.1%); with the limit at 0.4% of the energy the
-// flow can release, sphFoam stops at the first written time past it, keeps the one before as
+// Energy growth is a breakdown too (energyGrowthCase: the wet bed without dissipation); with
+// the limit at 0.4% of the energy the flow can release, sphFoam stops at the first written time past it, keeps the one before as
 // the last good state (its energy row within the limit) and says why; a restart from there with
 // artificial viscosity back on runs to the end.
 TEST(Breakdown, EnergyGrowthIsDiagnosed) {
-  Case c("wetDamBreak", "energyGrowth");
-  c.set("system/preProcessDict", "dx", "0.01");
-  c.runUntil(1.0, 0.02);
-  c.set("system/controlDict", "functions", "{}");
-  c.set("system/controlDict", "maxEnergyGrowth", "0.004");
-  c.set("system/sphSchemes", "viscosity.model", "none");
+  Case c = energyGrowthCase("energyGrowth");
   ASSERT_EQ(c.run("preProcess").exitCode, 0);
   const RunResult r = c.run("sphFoam");
   ASSERT_EQ(r.exitCode, 2) << r.errors;

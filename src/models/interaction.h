@@ -39,9 +39,9 @@
 namespace sph {
 
 template <int Dim>
-using RatesLoop = void (*)(const std::vector<PairState<Dim>>&, const std::vector<Kind>&,
-                           const NeighbourList<Dim>&, const InteractionCoefficients&,
-                           const compiled::RuntimeModels&, const Vec<Dim>& gravity, Rates<Dim>&);
+using RatesLoop = void (*)(const std::vector<PairState<Dim>>&, const NeighbourList<Dim>&,
+                           const InteractionCoefficients&, const compiled::RuntimeModels&,
+                           const Vec<Dim>& gravity, Rates<Dim>&);
 
 // The interaction loop of a run: its function and, for the generic loop, the models it runs.
 template <int Dim>
@@ -49,10 +49,11 @@ class RatesFunction {
  public:
   RatesFunction(RatesLoop<Dim> loop, compiled::RuntimeModels models)
       : loop_(loop), models_(models) {}
-  void operator()(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
-                  const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,
-                  const Vec<Dim>& gravity, Rates<Dim>& out) const {
-    loop_(state, kind, list, coeff, models_, gravity, out);
+  // (The list's build knows which particles are fluid.)
+  void operator()(const std::vector<PairState<Dim>>& state, const NeighbourList<Dim>& list,
+                  const InteractionCoefficients& coeff, const Vec<Dim>& gravity,
+                  Rates<Dim>& out) const {
+    loop_(state, list, coeff, models_, gravity, out);
   }
   RatesLoop<Dim> loop() const { return loop_; }
 
@@ -71,28 +72,37 @@ Models modelsOf(const compiled::RuntimeModels& runtime) {
   }
 }
 
-// The fluid particle's own values that its pair terms read.
+// The own values that the pair terms of a group's 8 fluid particles read, one per lane.
 struct PairTermsOwn {
-  double density, pressureOverRho2, soundSpeed;
+  static constexpr std::size_t lanes = LaneGroup::lanes;
+  double density[lanes], pressureOverRho2[lanes], soundSpeed[lanes];
+
+  template <int Dim>
+  PairTermsOwn(const std::vector<PairState<Dim>>& state, const LaneGroup& group) {
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const PairState<Dim>& own = state[group.particle[l]];
+      density[l] = own.density;
+      pressureOverRho2[l] = own.pressureOverRho2;
+      soundSpeed[l] = own.soundSpeed;
+    }
+  }
 };
 
-// Stage 2 of the pair loop (computeRates): the pair terms of one fluid particle's `entries`
-// gathered list entries, a loop without branches that the compiler vectorises. On x86-64 it is
+// Stage 2 of the pair loop (computeRates): the pair terms of a group's `blocks` gathered
+// blocks, a loop without branches that the compiler vectorises. On x86-64 it is
 // compiled for AVX-512, AVX2 and the baseline (SSE2), and the processor's best is chosen at run
 // time (g++'s target_clones): wider vectors of the same IEEE operations, the same bits
 // (doc/design.md section 7.6).
 template <int Dim, typename Kernel, typename Models>
-SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
-                                   const PairTermsOwn i, const Kernel& kernel,
+SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t blocks,
+                                   const PairTermsOwn& own, const Kernel& kernel,
                                    const ArtificialViscosity& av, const Models& models, double nu,
                                    double riemannEta) {
   using B = PairBuffer<Dim>;
   constexpr std::size_t L = B::lanes;
-  const double rhoI = i.density, pOverRho2I = i.pressureOverRho2, cI = i.soundSpeed;
   // The generic loop computes every term, the inactive ones never summed: a test of a run-time
   // setting around a term left it scalar.
   constexpr bool generic = std::is_same_v<Models, compiled::RuntimeModels>;
-  const std::size_t blocks = B::blocks(entries);
   for (std::size_t block = 0; block < blocks; ++block) {
     // (Restrict: the fields do not overlap, which lets the compiler vectorise the loop.)
     double* __restrict const p = buffer.values.data() + block * B::blockSize;
@@ -100,6 +110,8 @@ SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
     double* __restrict const out = p;
 #pragma omp simd
     for (std::size_t l = 0; l < L; ++l) {
+      const double rhoI = own.density[l], pOverRho2I = own.pressureOverRho2[l],
+                   cI = own.soundSpeed[l];
       // r^2 and v_ij . x_ij in the order of Eigen's squaredNorm() and dot() (the one-pass loop's).
       double r2 = 0.0, vDotX = 0.0;
       for (int a = 0; a < Dim; ++a) {
@@ -127,8 +139,8 @@ SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
               ? pairTerms::riemannDissipation(riemannEta, mu, r, av.h, cI, cJ, rhoI, rhoJ)
               : 0.0;
       const double momentum =
-          pairTerms::momentum(models, pOverRho2I, in[B::pOverRho2 * L + l], cI, cJ, av, vDotX,
-                              mu, invRhoMean, quadratic, riemann);
+          pairTerms::momentum(models, pOverRho2I, in[B::pOverRho2 * L + l], cI, cJ, av, vDotX, mu,
+                              invRhoMean, quadratic, riemann);
       // The vector terms' products here, so that stage 3 only adds.
       const double pressure = pairTerms::pressureForce(mj, momentum, F);
       for (int a = 0; a < Dim; ++a)
@@ -162,99 +174,134 @@ SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t entries,
   }
 }
 
+// The sums of a group's 8 fluid particles, one per lane.
+template <int Dim>
+struct LaneSums {
+  static constexpr std::size_t lanes = LaneGroup::lanes;
+  double densityRate[lanes] = {}, maxMu[lanes] = {}, diffusion[lanes] = {};
+  double acceleration[Dim][lanes] = {}, xsph[Dim][lanes] = {};
+};
+
+// Stage 3 of the pair loop: each lane adds its particle's terms in its list's order (by
+// neighbour id), 8 particles in one vector addition; past a list's end the terms are 0, which
+// change no bit (x + 0 = x, and a sum that starts at +0 never becomes -0).
+template <int Dim, typename Models>
+SPH_VECTOR_CLONES void sumPairTerms(const PairBuffer<Dim>& buffer, std::size_t blocks,
+                                    const Models& models, LaneSums<Dim>& sums) {
+  using B = PairBuffer<Dim>;
+  constexpr std::size_t L = B::lanes;
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const double* __restrict const p = buffer.values.data() + block * B::blockSize;
+#pragma omp simd
+    for (std::size_t l = 0; l < L; ++l) {
+      sums.densityRate[l] += p[B::continuity * L + l];
+      sums.maxMu[l] = std::max(sums.maxMu[l], p[B::mu * L + l]);
+      for (int a = 0; a < Dim; ++a) {
+        sums.acceleration[a][l] -= p[(B::pressure + a) * L + l];
+        if (models.viscosity == ViscosityModel::laminar)
+          sums.acceleration[a][l] += p[(B::laminar + a) * L + l];
+        if (models.xsph != XsphMode::off) sums.xsph[a][l] -= p[(B::xsph + a) * L + l];
+      }
+      if (models.diffusion != DensityDiffusion::none) sums.diffusion[l] += p[B::diffusion * L + l];
+    }
+  }
+}
+
 // Models: compiled::FixedModels<...> (models.x are constants; `runtime` is not read) or
 // compiled::RuntimeModels (models = runtime).
 template <int Dim, typename Kernel, typename Models>
-void computeRates(const std::vector<PairState<Dim>>& state, const std::vector<Kind>& kind,
-                  const NeighbourList<Dim>& list, const InteractionCoefficients& coeff,
-                  const compiled::RuntimeModels& runtime, const Vec<Dim>& gravity,
-                  Rates<Dim>& out) {
+void computeRates(const std::vector<PairState<Dim>>& state, const NeighbourList<Dim>& list,
+                  const InteractionCoefficients& coeff, const compiled::RuntimeModels& runtime,
+                  const Vec<Dim>& gravity, Rates<Dim>& out) {
   const Models models = modelsOf<Models>(runtime);
   const Kernel kernel(coeff.h);
   const ArtificialViscosity av(coeff.alpha, coeff.beta, coeff.h, coeff.penetrationBeta);
-  const long n = static_cast<long>(state.size());
   out.resize(state.size(), models.xsph != XsphMode::off);
   // Fourtakas et al. (2019): the hydrostatic part of a density difference, rho0 g.x_ij / c0^2
   // (the Tait difference linearised: within the support the two differ by < 1e-5 relative).
   const Vec<Dim> hydrostaticGradient = coeff.hydrostatic * gravity;
 
+  const std::vector<std::uint32_t>& fluid = list.fluidParticles();
+  const std::vector<std::uint32_t>& boundary = list.boundaryParticles();
+  const long groups = static_cast<long>((fluid.size() + LaneGroup::lanes - 1) / LaneGroup::lanes);
+  const long boundaries = static_cast<long>(boundary.size());
+  // A lane past its list's end: x_ij beyond the support on every axis.
+  const double far = 2.0 * std::sqrt(kernel.support2);
+
 #pragma omp parallel
   {
     PairBuffer<Dim> buffer;  // this thread's
-#pragma omp for schedule(dynamic, 256)
-    for (long ii = 0; ii < n; ++ii) {
-      const std::size_t i = static_cast<std::size_t>(ii);
-      const PairState<Dim>& pi = state[i];
-      double drho = 0.0, maxMu = 0.0;
-
-      if (kind[i] != Kind::fluid) {
-        // Boundary particle: continuity only (its list holds fluid neighbours only).
-        for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
-          const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
-          const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
-          const double r2 = xij.squaredNorm();
-          const double F = kernel.gradFactor(std::sqrt(r2));  // 0 beyond the support
-          const double vDotX = (pi.velocity - pj.velocity).dot(xij);
-          drho += pairTerms::continuity(pj.mass, vDotX, F);
-          // Only pairs within the support limit the step (the list also holds the skin).
-          maxMu = std::max(maxMu, r2 < kernel.support2 ? std::abs(av.mu(vDotX, r2)) : 0.0);
-        }
-        out.densityRate[i] = drho;
-        out.maxMu[i] = maxMu;
-        out.acceleration[i].setZero();
-        if (models.xsph != XsphMode::off) out.xsph[i].setZero();
-        continue;
-      }
-
-      // Three stages, each the same arithmetic as one pass over the pairs would do, so the
-      // results are those of that pass to the bit (doc/design.md section 7.6):
-      // 1. gather: each list entry's pair values, a loop whose iterations do not depend on each
-      //    other (keeping only the pairs within the support made each store wait for the last
-      //    entry's distance);
-      // 2. the pair terms, a loop without branches, which the compiler vectorises (the kernel's
-      //    and the viscosity's selects become blends; the skin's entries, beyond the support,
-      //    get terms of exactly 0 instead of a test per entry, which in a disordered flow
-      //    mispredicts at random);
-      // 3. the sums, in list order (by neighbour id); a term of 0 leaves a sum's bits as they
-      //    were (x + 0 = x, and a sum that starts at +0 never becomes -0).
-      const std::uint32_t* const first = list.begin(i);
-      const std::size_t entries = static_cast<std::size_t>(list.end(i) - first);
-      buffer.reserve(entries);
+    // Fluid particles, 8 at a time in memory order, in three stages, each the same arithmetic
+    // as one pass over a particle's pairs would do, so the results are those of that pass to
+    // the bit (doc/design.md section 7.6):
+    // 1. gather: block k holds each lane's entry k and its pair values, a loop whose
+    //    iterations do not depend on each other (keeping only the pairs within the support
+    //    made each store wait for the last entry's distance);
+    // 2. the pair terms, a loop without branches, which the compiler vectorises (the kernel's
+    //    and the viscosity's selects become blends; the skin's entries, beyond the support,
+    //    get terms of exactly 0 instead of a test per entry, which in a disordered flow
+    //    mispredicts at random);
+    // 3. the sums, each lane in its list's order (by neighbour id).
+#pragma omp for schedule(dynamic, 32) nowait
+    for (long g = 0; g < groups; ++g) {
+      const std::size_t from = static_cast<std::size_t>(g) * LaneGroup::lanes;
+      const std::size_t count = std::min(LaneGroup::lanes, fluid.size() - from);
+      const LaneGroup group(list, fluid.data() + from, count);
+      buffer.reserve(group.blocks);
       using B = PairBuffer<Dim>;
       constexpr std::size_t L = B::lanes;
-      gatherBlocks<Dim>(state.data(), first, entries, list, pi, buffer);
+      gatherBlocks<Dim>(state.data(), group, list, far, buffer);
       if (models.diffusion == DensityDiffusion::fourtakas) {
-        for (std::size_t k = 0; k < entries; ++k) {
-          double* const p = buffer.pair(k);
-          Vec<Dim> xij;
-          for (int a = 0; a < Dim; ++a) xij[a] = p[(B::x + a) * L];
-          p[B::hydrostatic * L] = hydrostaticGradient.dot(xij);
+        for (std::size_t block = 0; block < group.blocks; ++block) {
+          double* const p = buffer.values.data() + block * B::blockSize;
+          for (std::size_t l = 0; l < L; ++l) {
+            Vec<Dim> xij;
+            for (int a = 0; a < Dim; ++a) xij[a] = p[(B::x + a) * L + l];
+            p[B::hydrostatic * L + l] = hydrostaticGradient.dot(xij);
+          }
         }
       }
-
-      pairTermsOf<Dim, Kernel, Models>(buffer, entries,
-                                       {pi.density, pi.pressureOverRho2, pi.soundSpeed}, kernel, av,
+      pairTermsOf<Dim, Kernel, Models>(buffer, group.blocks, PairTermsOwn(state, group), kernel, av,
                                        models, coeff.nu, coeff.riemannEta);
-
-      Vec<Dim> acc = Vec<Dim>::Zero();
-      Vec<Dim> xs = Vec<Dim>::Zero();
-      double diffusion = 0.0;
-      for (std::size_t k = 0; k < entries; ++k) {
-        const double* const p = buffer.pair(k);
-        drho += p[B::continuity * L];
-        maxMu = std::max(maxMu, p[B::mu * L]);
+      LaneSums<Dim> sums;
+      sumPairTerms<Dim, Models>(buffer, group.blocks, models, sums);
+      for (std::size_t l = 0; l < count; ++l) {
+        const std::size_t i = group.particle[l];
+        double drho = sums.densityRate[l];
+        if (models.diffusion != DensityDiffusion::none)
+          drho += 2.0 * coeff.diffusion * sums.diffusion[l];
+        out.densityRate[i] = drho;
+        out.maxMu[i] = sums.maxMu[l];
+        Vec<Dim> acc, xs;
         for (int a = 0; a < Dim; ++a) {
-          acc[a] -= p[(B::pressure + a) * L];
-          if (models.viscosity == ViscosityModel::laminar) acc[a] += p[(B::laminar + a) * L];
-          if (models.xsph != XsphMode::off) xs[a] -= p[(B::xsph + a) * L];
+          acc[a] = sums.acceleration[a][l];
+          xs[a] = sums.xsph[a][l];
         }
-        if (models.diffusion != DensityDiffusion::none) diffusion += p[B::diffusion * L];
+        out.acceleration[i] = acc + gravity;
+        if (models.xsph != XsphMode::off) out.xsph[i] = coeff.xsphEpsilon * xs;
       }
-      if (models.diffusion != DensityDiffusion::none) drho += 2.0 * coeff.diffusion * diffusion;
+    }
+
+    // Boundary particles: continuity only (their lists hold fluid neighbours only), one pass.
+#pragma omp for schedule(dynamic, 256)
+    for (long b = 0; b < boundaries; ++b) {
+      const std::size_t i = boundary[static_cast<std::size_t>(b)];
+      const PairState<Dim>& pi = state[i];
+      double drho = 0.0, maxMu = 0.0;
+      for (const std::uint32_t* e = list.begin(i); e != list.end(i); ++e) {
+        const PairState<Dim>& pj = state[NeighbourList<Dim>::index(*e)];
+        const Vec<Dim> xij = pi.position - (pj.position + list.shift(*e));
+        const double r2 = xij.squaredNorm();
+        const double F = kernel.gradFactor(std::sqrt(r2));  // 0 beyond the support
+        const double vDotX = (pi.velocity - pj.velocity).dot(xij);
+        drho += pairTerms::continuity(pj.mass, vDotX, F);
+        // Only pairs within the support limit the step (the list also holds the skin).
+        maxMu = std::max(maxMu, r2 < kernel.support2 ? std::abs(av.mu(vDotX, r2)) : 0.0);
+      }
       out.densityRate[i] = drho;
       out.maxMu[i] = maxMu;
-      out.acceleration[i] = acc + gravity;
-      if (models.xsph != XsphMode::off) out.xsph[i] = coeff.xsphEpsilon * xs;
+      out.acceleration[i].setZero();
+      if (models.xsph != XsphMode::off) out.xsph[i].setZero();
     }
   }
 }

@@ -13,14 +13,15 @@
 
 namespace sph {
 
-// One fluid particle's list entries, their pair values gathered (stage 1) and their pair
-// terms (stage 2); grown to the longest list and reused. Blocks of `lanes` entries, each block
-// holding every field's `lanes` values in a row: stage 1 (models/pairGather.h) writes a block's
-// fields as whole vectors (one array per field had run out of registers: their pointers were
-// reloaded at every store), stage 2 works on whole vectors of a field. Stages 1 and 2 cover
-// whole blocks, the lanes past the last entry holding the last entry again (finite values)
-// and never summed: a vector loop's scalar remainder would bring back the branches that the
-// stages are there to avoid. (A new buffer starts as a neighbour at rest beyond the support.)
+// The list entries of a group of 8 fluid particles (models/pairGather.h's LaneGroup), their
+// pair values gathered (stage 1) and their pair terms (stage 2); grown to the longest list and
+// reused. Block k holds entry k of each of the 8 lists, one particle per lane, every field's 8
+// values in a row: stage 1 (models/pairGather.h) writes a block's fields as whole vectors (one
+// array per field had run out of registers: their pointers were reloaded at every store),
+// stages 2 and 3 work on whole vectors of a field, and stage 3's sums of 8 particles are vector
+// additions (each lane adds its own particle's terms in its list's order). A lane whose list is
+// shorter than the group's longest has terms of exactly 0 past its end. (A new buffer starts as
+// a neighbour at rest beyond the support.)
 template <int Dim>
 struct PairBuffer {
   static constexpr std::size_t lanes = 8;  // AVX-512's doubles
@@ -44,16 +45,10 @@ struct PairBuffer {
   };
   static constexpr std::size_t blockSize = fields * lanes;
 
-  // Whole blocks for n pairs.
-  static std::size_t blocks(std::size_t n) { return (n + lanes - 1) / lanes; }
-
-  // Pair k's fields, field f at [f * lanes].
-  double* pair(std::size_t k) { return values.data() + k / lanes * blockSize + k % lanes; }
-
   std::vector<double> values;
 
-  void reserve(std::size_t entries) {
-    const std::size_t size = blocks(entries) * blockSize;
+  void reserve(std::size_t blocks) {
+    const std::size_t size = blocks * blockSize;
     if (values.size() >= size) return;
     const std::size_t from = values.size() / blockSize;
     values.resize(size, 0.0);

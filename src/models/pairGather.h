@@ -1,14 +1,15 @@
 #pragma once
-// Stage 1 of the pair loop (models/interaction.h, doc/design.md section 7.6): a fluid
-// particle's list entries gathered into the pair buffer, a block of 8 entries at a time. The
-// first 8 doubles of a neighbour's PairState (in 2D all of it: position, velocity, density,
-// mass, P/rho^2, sound speed; in 3D position, velocity, density, mass) load as one vector per
-// neighbour, and an 8 x 8 transposition (24 two-vector shuffles in the vector extension that
-// g++ and clang share: no instruction set named) turns the block's 8 neighbours into its fields,
-// instead of a scalar load and store per field and entry; in 3D P/rho^2 and the sound speed
-// follow lane by lane.
+// Stage 1 of the pair loop (models/interaction.h, doc/design.md section 7.6): the list entries
+// of a group of 8 fluid particles gathered into the pair buffer, block k holding entry k of
+// each particle's list, one particle per lane. The first 8 doubles of a neighbour's PairState
+// (in 2D all of it: position, velocity, density, mass, P/rho^2, sound speed; in 3D position,
+// velocity, density, mass) load as one vector per neighbour, and an 8 x 8 transposition (24
+// two-vector shuffles in the vector extension that g++ and clang share: no instruction set
+// named) turns the block's 8 neighbours into its fields, instead of a scalar load and store per
+// field and entry; in 3D P/rho^2 and the sound speed follow lane by lane.
 // The same IEEE operations as a scalar gather, x_ij = x_i - (x_j + shift) and v_ij = v_i - v_j,
-// so the same bits. Lanes past the last entry repeat the last entry: finite values, never summed.
+// so the same bits. A lane whose list is shorter than the group's longest gets, past its last
+// entry, its own state with x_ij far beyond the support: finite terms of exactly 0.
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -27,10 +28,6 @@ typedef long long Indices __attribute__((vector_size(64)));  // a 0/1 mask per l
 // A neighbour's first 8 doubles in PairState order, and the buffer fields they go to.
 static_assert(sizeof(PairState<2>) == 8 * sizeof(double), "PairState<2> is 8 doubles");
 static_assert(sizeof(PairState<3>) == 10 * sizeof(double), "PairState<3> is 10 doubles");
-
-// The list entry's shift code of no image shift: base-3 digit 1 on every axis.
-template <int Dim>
-constexpr std::uint32_t noShift = Dim == 2 ? 4u : 13u;
 
 // rows[k] holds neighbour k's 8 doubles; on return fields[f] holds field f of the 8 neighbours.
 inline void transpose(const Doubles (&rows)[8], Doubles (&fields)[8]) {
@@ -71,26 +68,60 @@ inline void transpose(const Doubles (&rows)[8], Doubles (&fields)[8]) {
 
 }  // namespace gather
 
+// A group of the pair loop: 8 fluid particles, one per lane, and their lists. A group of fewer
+// particles repeats its last one in the lanes left (computed, never written).
+struct LaneGroup {
+  static constexpr std::size_t lanes = 8;
+  std::uint32_t particle[lanes];
+  const std::uint32_t* first[lanes];  // the lane's list entries
+  std::size_t entries[lanes];
+  std::size_t blocks;  // the longest of the lists: block k holds entry k of every lane
+
+  template <int Dim>
+  LaneGroup(const NeighbourList<Dim>& list, const std::uint32_t* particles, std::size_t count)
+      : blocks(0) {
+    for (std::size_t l = 0; l < lanes; ++l) {
+      particle[l] = particles[std::min(l, count - 1)];
+      first[l] = list.begin(particle[l]);
+      entries[l] = static_cast<std::size_t>(list.end(particle[l]) - first[l]);
+      blocks = std::max(blocks, entries[l]);
+    }
+  }
+};
+
+// far: a distance beyond the support on every axis (the x_ij of a lane past its list's end).
 template <int Dim>
-SPH_VECTOR_CLONES inline void gatherBlocks(const PairState<Dim>* state, const std::uint32_t* first,
-                                           std::size_t entries, const NeighbourList<Dim>& list,
-                                           const PairState<Dim>& pi, PairBuffer<Dim>& buffer) {
+SPH_VECTOR_CLONES inline void gatherBlocks(const PairState<Dim>* state, const LaneGroup& group,
+                                           const NeighbourList<Dim>& list, double far,
+                                           PairBuffer<Dim>& buffer) {
   using B = PairBuffer<Dim>;
   using gather::Doubles;
   using gather::Indices;
-  static_assert(B::lanes == 8 && B::x == 0 && B::v == Dim && B::mass == 2 * Dim &&
-                    B::density == B::mass + 1 && B::pOverRho2 == B::mass + 2 &&
-                    B::soundSpeed == B::mass + 3 && B::fluid == B::mass + 4,
-                "the buffer's first fields: x_ij, v_ij, mass, density, P/rho^2, sound speed, fluid");
-  const Doubles zero = {}, one = zero + 1.0;
-  for (std::size_t block = 0; block < B::blocks(entries); ++block) {
+  static_assert(
+      B::lanes == 8 && LaneGroup::lanes == 8 && B::x == 0 && B::v == Dim && B::mass == 2 * Dim &&
+          B::density == B::mass + 1 && B::pOverRho2 == B::mass + 2 &&
+          B::soundSpeed == B::mass + 3 && B::fluid == B::mass + 4,
+      "the buffer's first fields: x_ij, v_ij, mass, density, P/rho^2, sound speed, fluid");
+  const Doubles zero = {}, one = zero + 1.0, beyond = zero + far;
+  Doubles ownPosition[Dim], ownVelocity[Dim];
+  Indices entries;
+  for (std::size_t l = 0; l < 8; ++l) {
+    const PairState<Dim>& own = state[group.particle[l]];
+    for (int a = 0; a < Dim; ++a) {
+      ownPosition[a][l] = own.position[a];
+      ownVelocity[a][l] = own.velocity[a];
+    }
+    entries[l] = static_cast<long long>(group.entries[l]);
+  }
+  for (std::size_t block = 0; block < group.blocks; ++block) {
     std::uint32_t e[8];
     std::uint32_t shifted = 0;
     Doubles rows[8];
     const PairState<Dim>* neighbour[8];
     for (std::size_t l = 0; l < 8; ++l) {
-      e[l] = first[std::min(block * 8 + l, entries - 1)];
-      shifted |= (e[l] & NeighbourList<Dim>::shiftMask) ^ gather::noShift<Dim>;
+      e[l] = block < group.entries[l] ? group.first[l][block]
+                                      : NeighbourList<Dim>::selfEntry(group.particle[l]);
+      shifted |= (e[l] & NeighbourList<Dim>::shiftMask) ^ NeighbourList<Dim>::noShiftCode;
       neighbour[l] = &state[NeighbourList<Dim>::index(e[l])];
       std::memcpy(&rows[l], neighbour[l], sizeof rows[l]);
     }
@@ -104,14 +135,18 @@ SPH_VECTOR_CLONES inline void gatherBlocks(const PairState<Dim>* state, const st
     }
     Indices boundary;
     for (std::size_t l = 0; l < 8; ++l) boundary[l] = e[l] & NeighbourList<Dim>::boundaryFlag;
+    // All bits set in a lane past its list's end (a vector comparison's true).
+    const Indices past = static_cast<long long>(block) >= entries;
     // Each field straight into the block (through a temporary array, g++ stored them twice).
     double* const p = buffer.values.data() + block * B::blockSize;
     const auto store = [p](std::size_t field, const Doubles& values) {
       std::memcpy(p + field * B::lanes, &values, sizeof values);
     };
     for (int a = 0; a < Dim; ++a) {
-      store(B::x + a, pi.position[a] - (c[a] + shift[a]));
-      store(B::v + a, pi.velocity[a] - c[Dim + a]);
+      const Doubles x = ownPosition[a] - (c[a] + shift[a]);
+      // A bitwise select, which leaves a lane in its list with x's bits.
+      store(B::x + a, (Doubles)(((Indices)x & ~past) | ((Indices)beyond & past)));
+      store(B::v + a, ownVelocity[a] - c[Dim + a]);
     }
     store(B::density, c[2 * Dim]);
     store(B::mass, c[2 * Dim + 1]);

@@ -8,7 +8,9 @@
 // the list was last built (a restart rebuilds it at once and sums identically).
 //
 // Boundary particles list only fluid neighbours (boundary-boundary pairs do not interact), so
-// the interaction loop needs no kind test for them.
+// the interaction loop needs no kind test for them. The build also keeps the indices of the
+// fluid and of the boundary particles, in memory order: the interaction loop takes the fluid
+// particles 8 at a time (doc/design.md section 7.6).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -33,6 +35,8 @@ class NeighbourList {
   static constexpr std::uint32_t boundaryFlag = 1u << shiftBits;
   static constexpr int indexShift = shiftBits + 1;
   static constexpr std::uint32_t maxParticles = 1u << (32 - indexShift);
+  // The shift code of no image shift: base-3 digit 1 on every axis.
+  static constexpr std::uint32_t noShiftCode = Dim == 2 ? 4u : 13u;
 
   NeighbourList(const Domain<Dim>& domain, double support, double skin)
       : domain_(domain), support_(support), skin_(skin), cells_(domain, support + skin) {
@@ -79,6 +83,10 @@ class NeighbourList {
     if (n >= maxParticles) throw InputError("too many particles for the neighbour list");
     cells_.build(x, id);
     built_ = x;
+    fluid_.clear();
+    boundary_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      (kind[i] == Kind::fluid ? fluid_ : boundary_).push_back(static_cast<std::uint32_t>(i));
     const double reach2 = (support_ + skin_) * (support_ + skin_);
     count_.assign(n + 1, 0);
     // Two passes keep the lists in one array without per-particle allocations: count, then fill.
@@ -105,8 +113,8 @@ class NeighbourList {
       cells_.forEachCandidate(i, [&](std::uint32_t j, const Vec<Dim>& shift) {
         if (j == i || (!iFluid && kind[j] != Kind::fluid)) return;
         if ((x[i] - (x[j] + shift)).squaredNorm() < reach2)
-          *out++ = (j << indexShift) | (kind[j] == Kind::fluid ? 0u : boundaryFlag) |
-                   shiftCode(shift);
+          *out++ =
+              (j << indexShift) | (kind[j] == Kind::fluid ? 0u : boundaryFlag) | shiftCode(shift);
       });
       // Sum order by neighbour id (insertion sort: the lists are short and nearly sorted).
       for (std::uint32_t* a = first + 1; a < out; ++a) {
@@ -141,6 +149,20 @@ class NeighbourList {
     return shifts_[entry & shiftMask];
   }
 
+  // The particles of the last build, fluid and boundary, each in memory order.
+  const std::vector<std::uint32_t>& fluidParticles() const {
+    return fluid_;
+  }
+  const std::vector<std::uint32_t>& boundaryParticles() const {
+    return boundary_;
+  }
+
+  // The entry of particle i as its own neighbour (no image shift): never in a list, it stands
+  // for a missing entry where a loop needs a finite one.
+  static std::uint32_t selfEntry(std::uint32_t i) {
+    return (i << indexShift) | noShiftCode;
+  }
+
   std::size_t entries() const {
     return entries_.size();
   }
@@ -165,6 +187,7 @@ class NeighbourList {
   std::vector<Vec<Dim>> shifts_;
   std::vector<Vec<Dim>> built_;  // positions at the last build
   std::vector<std::uint32_t> count_, entries_;
+  std::vector<std::uint32_t> fluid_, boundary_;  // of the last build, in memory order
   long builds_ = 0;
 };
 

@@ -490,7 +490,7 @@ class Simulation {
     const auto timed = phases_.time(Phase::forces);
     packState(x, v, rho, particles_, eos_, state_);
     if (mdbc_) (*mdbc_)(state_, particles_, poses, neighbours_, setup_.domain, eos_);
-    rates_(state_, particles_.kind, neighbours_, coefficients_, gravity_, rates);
+    rates_(state_, neighbours_, coefficients_, gravity_, rates);
     if (sps_) (*sps_)(state_, particles_.kind, neighbours_, rates, counted());
     if (mdbc_) {
       for (std::size_t i = 0; i < particles_.size(); ++i)

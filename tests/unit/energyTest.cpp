@@ -228,7 +228,7 @@ struct PlateAndWater {
     Evaluation e;
     e.list.build(p.position, p.id, p.kind);
     packState(p.position, p.velocity, p.density, p, water(), e.state);
-    selectRates<2>(models)(e.state, p.kind, e.list, coeff, Vec<2>(0.0, -9.81), e.rates);
+    selectRates<2>(models)(e.state, e.list, coeff, Vec<2>(0.0, -9.81), e.rates);
     return e;
   }
 };

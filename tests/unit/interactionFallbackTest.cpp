@@ -20,7 +20,7 @@ namespace {
 using namespace sph;
 
 // A block of water over a floor, every particle moving and compressed differently (random,
-// seeded): every pair term is non-zero somewhere.
+// seeded): every pair term is non-zero somewhere; the fluid particles' lists of many lengths.
 struct RandomBlock {
   static constexpr double dx = 0.01, h = 0.013;
   ParticleSet<2> p;
@@ -52,6 +52,13 @@ struct RandomBlock {
         p.velocity.push_back(Vec<2>(speed(random), speed(random)));
       }
     }
+    // Three more: 203 fluid particles, so that the loop's last group of 8 is short of lanes;
+    // one of them alone, out of everyone's reach (an empty list).
+    for (const Vec<2>& x : {Vec<2>(0.055, 0.113), Vec<2>(0.14, 0.108), Vec<2>(0.22, 0.22)}) {
+      p.position.push_back(x);
+      p.kind.push_back(Kind::fluid);
+      p.velocity.push_back(Vec<2>(speed(random), speed(random)));
+    }
     const std::size_t n = p.position.size();
     for (std::size_t i = 0; i < n; ++i) {
       p.density.push_back(1000.0 * compression(random));
@@ -71,7 +78,7 @@ struct RandomBlock {
   template <typename Models>
   Rates<2> rates(const compiled::RuntimeModels& runtime, double penetrationBeta = 0.0) const {
     Rates<2> out;
-    computeRates<2, CubicSpline<2>, Models>(state, p.kind, list, coefficients(penetrationBeta),
+    computeRates<2, CubicSpline<2>, Models>(state, list, coefficients(penetrationBeta),
                                              runtime, gravity(), out);
     return out;
   }
@@ -194,7 +201,7 @@ void expectOnePassBits(const RandomBlock& block) {
     ASSERT_EQ(rates.acceleration[i], acc) << "particle " << i;
     if (X != XsphMode::off) ASSERT_EQ(rates.xsph[i], xs) << "particle " << i;
   }
-  EXPECT_EQ(fluid, 200);
+  EXPECT_EQ(fluid, 203);
 }
 
 // On the disordered block (jittered positions, random velocities and densities), where every

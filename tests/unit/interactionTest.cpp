@@ -47,7 +47,7 @@ struct ThreeParticles {
 
   Rates<2> rates(const ModelSettings& s, const InteractionCoefficients& coeff) const {
     Rates<2> out;
-    selectRates<2>(s)(state, p.kind, list, coeff, Vec<2>(0.0, -9.81), out);
+    selectRates<2>(s)(state, list, coeff, Vec<2>(0.0, -9.81), out);
     return out;
   }
 

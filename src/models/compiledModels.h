@@ -106,7 +106,7 @@ template <typename... Models>
 struct ModelsList {};
 
 // The specialised combinations: those the tutorials, their studies and the benchmark's rows
-// select (the seed's; damBreak3D's and the deltaSPH setting's; poiseuille2D's laminar flow;
+// select (the seed's; damBreak3D's; the deltaSPH setting's, XSPH off; poiseuille2D's laminar flow;
 // the benchmark's "xsph off" and "viscosity off"), and only those this build compiles (the
 // model-removed benchmark builds lack some). Every other combination runs the generic loop,
 // with the same results to the bit (tests/unit/interactionTest.cpp); a scene that needs the
@@ -116,13 +116,13 @@ inline constexpr bool compiledIn = contains(Viscosities{}, Models::viscosity) &&
                                    contains(XsphModes{}, Models::xsph) &&
                                    contains(DensityDiffusions{}, Models::diffusion);
 
-using Specialised =
-    ModelsList<FixedModels<ViscosityModel::artificial, XsphMode::fluid, DensityDiffusion::none>,
-               FixedModels<ViscosityModel::artificial, XsphMode::fluid,
-                           DensityDiffusion::fourtakas>,
-               FixedModels<ViscosityModel::laminar, XsphMode::off, DensityDiffusion::none>,
-               FixedModels<ViscosityModel::artificial, XsphMode::off, DensityDiffusion::none>,
-               FixedModels<ViscosityModel::none, XsphMode::fluid, DensityDiffusion::none>>;
+using Specialised = ModelsList<
+    FixedModels<ViscosityModel::artificial, XsphMode::fluid, DensityDiffusion::none>,
+    FixedModels<ViscosityModel::artificial, XsphMode::fluid, DensityDiffusion::fourtakas>,
+    FixedModels<ViscosityModel::artificial, XsphMode::off, DensityDiffusion::fourtakas>,
+    FixedModels<ViscosityModel::laminar, XsphMode::off, DensityDiffusion::none>,
+    FixedModels<ViscosityModel::artificial, XsphMode::off, DensityDiffusion::none>,
+    FixedModels<ViscosityModel::none, XsphMode::fluid, DensityDiffusion::none>>;
 
 // One specialised combination and its function.
 template <typename Function>

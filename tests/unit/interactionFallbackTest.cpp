@@ -248,14 +248,23 @@ TEST(InteractionFallback, PenetrationBetaInTheGenericLoopGivesTheOnePassBits) {
   }
 }
 
-// selectRates: the seed's models run their specialisation, a combination no tutorial selects
-// (laminar viscosity, XSPH over all neighbours, Molteni-Colagrossi diffusion) the generic loop.
+// selectRates: the seed's models and the deltaSPH setting run their specialisations (the
+// latter ran the generic loop before it had one), a combination no tutorial selects (laminar
+// viscosity, XSPH over all neighbours, Molteni-Colagrossi diffusion) the generic loop.
 TEST(InteractionFallback, SelectsASpecialisationWhereThereIsOne) {
   ModelSettings seed;  // artificial viscosity, XSPH over fluid neighbours, no diffusion
   EXPECT_EQ(selectRates<2>(seed).loop(),
             (&computeRates<2, CubicSpline<2>,
                            compiled::FixedModels<ViscosityModel::artificial, XsphMode::fluid,
                                                  DensityDiffusion::none>>));
+  ModelSettings deltaSph;  // the studies' deltaSPH setting: Wendland C2, XSPH off, Fourtakas
+  deltaSph.kernel = KernelType::wendlandC2;
+  deltaSph.xsph = XsphMode::off;
+  deltaSph.densityDiffusion = DensityDiffusion::fourtakas;
+  EXPECT_EQ(selectRates<2>(deltaSph).loop(),
+            (&computeRates<2, WendlandC2<2>,
+                           compiled::FixedModels<ViscosityModel::artificial, XsphMode::off,
+                                                 DensityDiffusion::fourtakas>>));
   ModelSettings rare;
   rare.viscosity = ViscosityModel::laminar;
   rare.xsph = XsphMode::all;

@@ -78,7 +78,7 @@ struct PairTermsOwn {
   double density[lanes], pressureOverRho2[lanes], soundSpeed[lanes];
 
   template <int Dim>
-  PairTermsOwn(const std::vector<PairState<Dim>>& state, const LaneGroup& group) {
+  SPH_VECTOR_STAGE PairTermsOwn(const PairState<Dim>* state, const LaneGroup& group) {
     for (std::size_t l = 0; l < lanes; ++l) {
       const PairState<Dim>& own = state[group.particle[l]];
       density[l] = own.density;
@@ -88,16 +88,13 @@ struct PairTermsOwn {
   }
 };
 
-// Stage 2 of the pair loop (computeRates): the pair terms of a group's `blocks` gathered
-// blocks, a loop without branches that the compiler vectorises. On x86-64 it is
-// compiled for AVX-512, AVX2 and the baseline (SSE2), and the processor's best is chosen at run
-// time (g++'s target_clones): wider vectors of the same IEEE operations, the same bits
-// (doc/design.md section 7.6).
+// Stage 2 of the pair loop (groupSums): the pair terms of the buffer's first `blocks` blocks,
+// a loop without branches that the compiler vectorises.
 template <int Dim, typename Kernel, typename Models>
-SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t blocks,
-                                   const PairTermsOwn& own, const Kernel& kernel,
-                                   const ArtificialViscosity& av, const Models& models, double nu,
-                                   double riemannEta) {
+SPH_VECTOR_STAGE void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t blocks,
+                                  const PairTermsOwn& own, const Kernel& kernel,
+                                  const ArtificialViscosity& av, const Models& models, double nu,
+                                  double riemannEta) {
   using B = PairBuffer<Dim>;
   constexpr std::size_t L = B::lanes;
   // The generic loop computes every term, the inactive ones never summed: a test of a run-time
@@ -105,7 +102,7 @@ SPH_VECTOR_CLONES void pairTermsOf(PairBuffer<Dim>& buffer, std::size_t blocks,
   constexpr bool generic = std::is_same_v<Models, compiled::RuntimeModels>;
   for (std::size_t block = 0; block < blocks; ++block) {
     // (Restrict: the fields do not overlap, which lets the compiler vectorise the loop.)
-    double* __restrict const p = buffer.values.data() + block * B::blockSize;
+    double* __restrict const p = buffer.block(block);
     const double* __restrict const in = p;
     double* __restrict const out = p;
 #pragma omp simd
@@ -186,12 +183,12 @@ struct LaneSums {
 // neighbour id), 8 particles in one vector addition; past a list's end the terms are 0, which
 // change no bit (x + 0 = x, and a sum that starts at +0 never becomes -0).
 template <int Dim, typename Models>
-SPH_VECTOR_CLONES void sumPairTerms(const PairBuffer<Dim>& buffer, std::size_t blocks,
-                                    const Models& models, LaneSums<Dim>& sums) {
+SPH_VECTOR_STAGE void sumPairTerms(const PairBuffer<Dim>& buffer, std::size_t blocks,
+                                   const Models& models, LaneSums<Dim>& sums) {
   using B = PairBuffer<Dim>;
   constexpr std::size_t L = B::lanes;
   for (std::size_t block = 0; block < blocks; ++block) {
-    const double* __restrict const p = buffer.values.data() + block * B::blockSize;
+    const double* __restrict const p = buffer.block(block);
 #pragma omp simd
     for (std::size_t l = 0; l < L; ++l) {
       sums.densityRate[l] += p[B::continuity * L + l];
@@ -207,6 +204,63 @@ SPH_VECTOR_CLONES void sumPairTerms(const PairBuffer<Dim>& buffer, std::size_t b
   }
 }
 
+// What the pair terms of a run read besides the pairs.
+template <int Dim, typename Kernel>
+struct PairConstants {
+  Kernel kernel;
+  ArtificialViscosity av;
+  double nu, riemannEta;
+  // Fourtakas et al. (2019): the hydrostatic part of a density difference, rho0 g.x_ij / c0^2
+  // (the Tait difference linearised: within the support the two differ by < 1e-5 relative).
+  Vec<Dim> hydrostaticGradient;
+  double far;  // beyond the support on every axis: the x_ij of a lane past its list's end
+};
+
+// The sums of a group of 8 fluid particles: its blocks through the three stages `chunk` blocks
+// at a time, each the same arithmetic as one pass over a particle's pairs would do, so the
+// results are those of that pass to the bit (doc/design.md section 7.6):
+// 1. gather: block k holds each lane's entry k and its pair values, a loop whose iterations do
+//    not depend on each other (keeping only the pairs within the support made each store wait
+//    for the last entry's distance);
+// 2. the pair terms, a loop without branches, which the compiler vectorises (the kernel's and
+//    the viscosity's selects become blends; the skin's entries, beyond the support, get terms
+//    of exactly 0 instead of a test per entry, which in a disordered flow mispredicts at
+//    random);
+// 3. the sums, each lane in its list's order (by neighbour id).
+// On x86-64 it is compiled for AVX-512, AVX2 and the baseline (SSE2), and the processor's best
+// is chosen at run time (g++'s target_clones): wider vectors of the same IEEE operations, the
+// same bits.
+template <int Dim, typename Kernel, typename Models>
+SPH_VECTOR_CLONES void groupSums(const PairState<Dim>* state, const LaneGroup& group,
+                                 const NeighbourList<Dim>& list,
+                                 const PairConstants<Dim, Kernel>& c, const Models& models,
+                                 PairBuffer<Dim>& buffer, LaneSums<Dim>& sums) {
+  using B = PairBuffer<Dim>;
+  constexpr std::size_t L = B::lanes;
+  const GatherOwn<Dim> own(state, group);
+  const PairTermsOwn ownTerms(state, group);
+  for (std::size_t from = 0; from < group.blocks; from += B::chunk) {
+    const std::size_t count = std::min(B::chunk, group.blocks - from);
+    gatherBlocks<Dim>(state, group, own, list, c.far, from, count, buffer);
+    if (models.diffusion == DensityDiffusion::fourtakas) {
+      for (std::size_t block = 0; block < count; ++block) {
+        double* __restrict const p = buffer.block(block);
+#pragma omp simd
+        for (std::size_t l = 0; l < L; ++l) {
+          // hydrostaticGradient.dot(x_ij), in Eigen's order.
+          double dot = c.hydrostaticGradient[0] * p[B::x * L + l];
+          for (int a = 1; a < Dim; ++a)
+            dot = dot + c.hydrostaticGradient[a] * p[(B::x + a) * L + l];
+          p[B::hydrostatic * L + l] = dot;
+        }
+      }
+    }
+    pairTermsOf<Dim, Kernel, Models>(buffer, count, ownTerms, c.kernel, c.av, models, c.nu,
+                                     c.riemannEta);
+    sumPairTerms<Dim, Models>(buffer, count, models, sums);
+  }
+}
+
 // Models: compiled::FixedModels<...> (models.x are constants; `runtime` is not read) or
 // compiled::RuntimeModels (models = runtime).
 template <int Dim, typename Kernel, typename Models>
@@ -216,55 +270,29 @@ void computeRates(const std::vector<PairState<Dim>>& state, const NeighbourList<
   const Models models = modelsOf<Models>(runtime);
   const Kernel kernel(coeff.h);
   const ArtificialViscosity av(coeff.alpha, coeff.beta, coeff.h, coeff.penetrationBeta);
+  const PairConstants<Dim, Kernel> constants{kernel,
+                                             av,
+                                             coeff.nu,
+                                             coeff.riemannEta,
+                                             coeff.hydrostatic * gravity,
+                                             2.0 * std::sqrt(kernel.support2)};
   out.resize(state.size(), models.xsph != XsphMode::off);
-  // Fourtakas et al. (2019): the hydrostatic part of a density difference, rho0 g.x_ij / c0^2
-  // (the Tait difference linearised: within the support the two differ by < 1e-5 relative).
-  const Vec<Dim> hydrostaticGradient = coeff.hydrostatic * gravity;
-
   const std::vector<std::uint32_t>& fluid = list.fluidParticles();
   const std::vector<std::uint32_t>& boundary = list.boundaryParticles();
   const long groups = static_cast<long>((fluid.size() + LaneGroup::lanes - 1) / LaneGroup::lanes);
   const long boundaries = static_cast<long>(boundary.size());
-  // A lane past its list's end: x_ij beyond the support on every axis.
-  const double far = 2.0 * std::sqrt(kernel.support2);
 
 #pragma omp parallel
   {
     PairBuffer<Dim> buffer;  // this thread's
-    // Fluid particles, 8 at a time in memory order, in three stages, each the same arithmetic
-    // as one pass over a particle's pairs would do, so the results are those of that pass to
-    // the bit (doc/design.md section 7.6):
-    // 1. gather: block k holds each lane's entry k and its pair values, a loop whose
-    //    iterations do not depend on each other (keeping only the pairs within the support
-    //    made each store wait for the last entry's distance);
-    // 2. the pair terms, a loop without branches, which the compiler vectorises (the kernel's
-    //    and the viscosity's selects become blends; the skin's entries, beyond the support,
-    //    get terms of exactly 0 instead of a test per entry, which in a disordered flow
-    //    mispredicts at random);
-    // 3. the sums, each lane in its list's order (by neighbour id).
+                             // Fluid particles, 8 at a time in memory order.
 #pragma omp for schedule(dynamic, 32) nowait
     for (long g = 0; g < groups; ++g) {
       const std::size_t from = static_cast<std::size_t>(g) * LaneGroup::lanes;
       const std::size_t count = std::min(LaneGroup::lanes, fluid.size() - from);
       const LaneGroup group(list, fluid.data() + from, count);
-      buffer.reserve(group.blocks);
-      using B = PairBuffer<Dim>;
-      constexpr std::size_t L = B::lanes;
-      gatherBlocks<Dim>(state.data(), group, list, far, buffer);
-      if (models.diffusion == DensityDiffusion::fourtakas) {
-        for (std::size_t block = 0; block < group.blocks; ++block) {
-          double* const p = buffer.values.data() + block * B::blockSize;
-          for (std::size_t l = 0; l < L; ++l) {
-            Vec<Dim> xij;
-            for (int a = 0; a < Dim; ++a) xij[a] = p[(B::x + a) * L + l];
-            p[B::hydrostatic * L + l] = hydrostaticGradient.dot(xij);
-          }
-        }
-      }
-      pairTermsOf<Dim, Kernel, Models>(buffer, group.blocks, PairTermsOwn(state, group), kernel, av,
-                                       models, coeff.nu, coeff.riemannEta);
       LaneSums<Dim> sums;
-      sumPairTerms<Dim, Models>(buffer, group.blocks, models, sums);
+      groupSums<Dim, Kernel, Models>(state.data(), group, list, constants, models, buffer, sums);
       for (std::size_t l = 0; l < count; ++l) {
         const std::size_t i = group.particle[l];
         double drho = sums.densityRate[l];

@@ -30,7 +30,7 @@ static_assert(sizeof(PairState<2>) == 8 * sizeof(double), "PairState<2> is 8 dou
 static_assert(sizeof(PairState<3>) == 10 * sizeof(double), "PairState<3> is 10 doubles");
 
 // rows[k] holds neighbour k's 8 doubles; on return fields[f] holds field f of the 8 neighbours.
-inline void transpose(const Doubles (&rows)[8], Doubles (&fields)[8]) {
+SPH_VECTOR_STAGE void transpose(const Doubles (&rows)[8], Doubles (&fields)[8]) {
   // (__builtin_shufflevector: g++ 12 and clang both have it; its indices must be constants.)
 #define SPH_EVEN(a, b) __builtin_shufflevector(a, b, 0, 8, 2, 10, 4, 12, 6, 14)
 #define SPH_ODD(a, b) __builtin_shufflevector(a, b, 1, 9, 3, 11, 5, 13, 7, 15)
@@ -89,11 +89,32 @@ struct LaneGroup {
   }
 };
 
-// far: a distance beyond the support on every axis (the x_ij of a lane past its list's end).
+// What stage 1 reads of a group's own particles, once per group: their positions and
+// velocities, one lane each, and their lists' lengths.
 template <int Dim>
-SPH_VECTOR_CLONES inline void gatherBlocks(const PairState<Dim>* state, const LaneGroup& group,
-                                           const NeighbourList<Dim>& list, double far,
-                                           PairBuffer<Dim>& buffer) {
+struct GatherOwn {
+  gather::Doubles position[Dim], velocity[Dim];
+  gather::Indices entries;
+
+  SPH_VECTOR_STAGE GatherOwn(const PairState<Dim>* state, const LaneGroup& group) {
+    for (std::size_t l = 0; l < LaneGroup::lanes; ++l) {
+      const PairState<Dim>& own = state[group.particle[l]];
+      for (int a = 0; a < Dim; ++a) {
+        position[a][l] = own.position[a];
+        velocity[a][l] = own.velocity[a];
+      }
+      entries[l] = static_cast<long long>(group.entries[l]);
+    }
+  }
+};
+
+// Blocks [from, from + count) of the group into the buffer's first `count` blocks. far: a
+// distance beyond the support on every axis (the x_ij of a lane past its list's end).
+template <int Dim>
+SPH_VECTOR_STAGE void gatherBlocks(const PairState<Dim>* state, const LaneGroup& group,
+                                   const GatherOwn<Dim>& own, const NeighbourList<Dim>& list,
+                                   double far, std::size_t from, std::size_t count,
+                                   PairBuffer<Dim>& buffer) {
   using B = PairBuffer<Dim>;
   using gather::Doubles;
   using gather::Indices;
@@ -103,17 +124,7 @@ SPH_VECTOR_CLONES inline void gatherBlocks(const PairState<Dim>* state, const La
           B::soundSpeed == B::mass + 3 && B::fluid == B::mass + 4,
       "the buffer's first fields: x_ij, v_ij, mass, density, P/rho^2, sound speed, fluid");
   const Doubles zero = {}, one = zero + 1.0, beyond = zero + far;
-  Doubles ownPosition[Dim], ownVelocity[Dim];
-  Indices entries;
-  for (std::size_t l = 0; l < 8; ++l) {
-    const PairState<Dim>& own = state[group.particle[l]];
-    for (int a = 0; a < Dim; ++a) {
-      ownPosition[a][l] = own.position[a];
-      ownVelocity[a][l] = own.velocity[a];
-    }
-    entries[l] = static_cast<long long>(group.entries[l]);
-  }
-  for (std::size_t block = 0; block < group.blocks; ++block) {
+  for (std::size_t block = from; block < from + count; ++block) {
     std::uint32_t e[8];
     std::uint32_t shifted = 0;
     Doubles rows[8];
@@ -136,17 +147,17 @@ SPH_VECTOR_CLONES inline void gatherBlocks(const PairState<Dim>* state, const La
     Indices boundary;
     for (std::size_t l = 0; l < 8; ++l) boundary[l] = e[l] & NeighbourList<Dim>::boundaryFlag;
     // All bits set in a lane past its list's end (a vector comparison's true).
-    const Indices past = static_cast<long long>(block) >= entries;
+    const Indices past = static_cast<long long>(block) >= own.entries;
     // Each field straight into the block (through a temporary array, g++ stored them twice).
-    double* const p = buffer.values.data() + block * B::blockSize;
+    double* const p = buffer.block(block - from);
     const auto store = [p](std::size_t field, const Doubles& values) {
       std::memcpy(p + field * B::lanes, &values, sizeof values);
     };
     for (int a = 0; a < Dim; ++a) {
-      const Doubles x = ownPosition[a] - (c[a] + shift[a]);
+      const Doubles x = own.position[a] - (c[a] + shift[a]);
       // A bitwise select, which leaves a lane in its list with x's bits.
       store(B::x + a, (Doubles)(((Indices)x & ~past) | ((Indices)beyond & past)));
-      store(B::v + a, ownVelocity[a] - c[Dim + a]);
+      store(B::v + a, own.velocity[a] - c[Dim + a]);
     }
     store(B::density, c[2 * Dim]);
     store(B::mass, c[2 * Dim + 1]);

@@ -21,19 +21,19 @@ class PredictorCorrector {
   static constexpr int evaluationsPerStep = 2;
   static constexpr const char* name = "predictorCorrector";
 
-  // Advances p by dt. ratesNow are the rates at the current state (the evaluation that chose
-  // dt); evaluate(x, v, rho, rates) computes rates at the predicted state.
+  // Advances p by dt. rates are the rates at the current state (the evaluation that chose dt)
+  // on entry; evaluate(x, v, rho, rates) replaces them with those at the predicted state.
   template <typename Evaluate>
-  void advance(ParticleSet<Dim>& p, const Rates<Dim>& ratesNow, double dt,
+  void advance(ParticleSet<Dim>& p, Rates<Dim>& rates, double dt,
                const BoundaryStep<Dim>& boundaries, Evaluate&& evaluate) {
     const std::size_t n = p.size();
     xp_.resize(n);
     vp_.resize(n);
     rhop_.resize(n);
     const double half = 0.5 * dt;
-    update(p, ratesNow, p.velocity, half, boundaries.half, boundaries.rho0, xp_, vp_, rhop_, false);
-    evaluate(xp_, vp_, rhop_, ratesHalf_);
-    update(p, ratesHalf_, vp_, half, boundaries.end, boundaries.rho0, p.position, p.velocity,
+    update(p, rates, p.velocity, half, boundaries.half, boundaries.rho0, xp_, vp_, rhop_, false);
+    evaluate(xp_, vp_, rhop_, rates);
+    update(p, rates, vp_, half, boundaries.end, boundaries.rho0, p.position, p.velocity,
            p.density, true);
   }
 
@@ -88,7 +88,6 @@ class PredictorCorrector {
 
   std::vector<Vec<Dim>> xp_, vp_;
   std::vector<double> rhop_;
-  Rates<Dim> ratesHalf_;
 };
 
 }  // namespace sph

@@ -25,25 +25,25 @@ class Symplectic {
   static constexpr int evaluationsPerStep = 2;
   static constexpr const char* name = "symplectic";
 
-  // Advances p by dt; ratesNow are the rates at the current state, evaluate(x, v, rho, rates)
-  // computes the rates at the half step.
+  // Advances p by dt; rates are the rates at the current state on entry, and evaluate(x, v,
+  // rho, rates) replaces them with those at the half step.
   template <typename Evaluate>
-  void advance(ParticleSet<Dim>& p, const Rates<Dim>& ratesNow, double dt,
+  void advance(ParticleSet<Dim>& p, Rates<Dim>& rates, double dt,
                const BoundaryStep<Dim>& boundaries, Evaluate&& evaluate) {
     const std::size_t n = p.size();
     xp_.resize(n);
     vp_.resize(n);
     rhop_.resize(n);
-    if (ratesNow.xsph.empty()) {
-      predict<false>(p, ratesNow, 0.5 * dt, boundaries);
+    if (rates.xsph.empty()) {
+      predict<false>(p, rates, 0.5 * dt, boundaries);
     } else {
-      predict<true>(p, ratesNow, 0.5 * dt, boundaries);
+      predict<true>(p, rates, 0.5 * dt, boundaries);
     }
-    evaluate(xp_, vp_, rhop_, ratesHalf_);
-    if (ratesHalf_.xsph.empty()) {
-      correct<false>(p, dt, boundaries);
+    evaluate(xp_, vp_, rhop_, rates);
+    if (rates.xsph.empty()) {
+      correct<false>(p, rates, dt, boundaries);
     } else {
-      correct<true>(p, dt, boundaries);
+      correct<true>(p, rates, dt, boundaries);
     }
   }
 
@@ -71,18 +71,19 @@ class Symplectic {
 
   // Each particle reads its own predicted values and writes its own state.
   template <bool WithXsph>
-  void correct(ParticleSet<Dim>& p, double dt, const BoundaryStep<Dim>& boundaries) {
+  void correct(ParticleSet<Dim>& p, const Rates<Dim>& ratesHalf, double dt,
+               const BoundaryStep<Dim>& boundaries) {
     const long n = static_cast<long>(p.size());
     const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
     for (long ii = 0; ii < n; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
-      const double eps = -ratesHalf_.densityRate[i] / rhop_[i] * dt;
+      const double eps = -ratesHalf.densityRate[i] / rhop_[i] * dt;
       const double rho = p.density[i] * (2.0 - eps) / (2.0 + eps);
       if (p.kind[i] == Kind::fluid) {
-        const Vec<Dim> v = p.velocity[i] + dt * ratesHalf_.acceleration[i];
+        const Vec<Dim> v = p.velocity[i] + dt * ratesHalf.acceleration[i];
         Vec<Dim> drift = v;
-        if constexpr (WithXsph) drift += ratesHalf_.xsph[i];
+        if constexpr (WithXsph) drift += ratesHalf.xsph[i];
         p.position[i] = xp_[i] + half * drift;
         p.velocity[i] = v;
         p.density[i] = rho;
@@ -95,7 +96,6 @@ class Symplectic {
 
   std::vector<Vec<Dim>> xp_, vp_;
   std::vector<double> rhop_;
-  Rates<Dim> ratesHalf_;
 };
 
 }  // namespace sph

@@ -21,10 +21,12 @@ class TimeIntegrator {
     if (scheme == TimeScheme::symplectic) scheme_.template emplace<Symplectic<Dim>>();
   }
 
+  // rates: those at the current state on entry, the half step's on return (one set of rates
+  // for the run: the schemes read the current state's before they evaluate the half step's).
   template <typename Evaluate>
-  void advance(ParticleSet<Dim>& p, const Rates<Dim>& ratesNow, double dt,
+  void advance(ParticleSet<Dim>& p, Rates<Dim>& rates, double dt,
                const BoundaryStep<Dim>& boundaries, Evaluate&& evaluate) {
-    std::visit([&](auto& scheme) { scheme.advance(p, ratesNow, dt, boundaries, evaluate); },
+    std::visit([&](auto& scheme) { scheme.advance(p, rates, dt, boundaries, evaluate); },
                scheme_);
   }
 

@@ -5,10 +5,10 @@
 // XSPH, and the pair quantity that limits the time step. It gathers: each particle sums over
 // its own neighbour list and writes only its own rates, so threads never write to the same
 // particle, and the sum order (by neighbour id) is fixed. The pair terms themselves are
-// models/pairTerms.h. For a fluid particle it runs in three stages (gather the list's pair
-// values, the pair terms over contiguous arrays without a branch, the sums in list order),
-// which give the one-pass loop's results to the bit without its branches (doc/design.md
-// section 7.6).
+// models/pairTerms.h. It takes the fluid particles 8 at a time, one per vector lane, in three
+// stages (gather the lists' pair values, the pair terms over contiguous arrays without a
+// branch, the sums in list order), which give the one-pass loop's results to the bit without
+// its branches (doc/design.md section 7.6).
 //
 // The loop is a template over dimension, kernel and the on/off models (Models: FixedModels, a
 // specialisation whose tests of the models are constants, so an inactive model is not even
@@ -285,7 +285,8 @@ void computeRates(const std::vector<PairState<Dim>>& state, const NeighbourList<
 #pragma omp parallel
   {
     PairBuffer<Dim> buffer;  // this thread's
-                             // Fluid particles, 8 at a time in memory order.
+
+    // Fluid particles, 8 at a time in memory order.
 #pragma omp for schedule(dynamic, 32) nowait
     for (long g = 0; g < groups; ++g) {
       const std::size_t from = static_cast<std::size_t>(g) * LaneGroup::lanes;

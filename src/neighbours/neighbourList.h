@@ -103,7 +103,15 @@ class NeighbourList {
       count_[i + 1] = c;
     }
     for (std::size_t i = 0; i < n; ++i) count_[i + 1] += count_[i];
-    entries_.resize(count_[n]);
+    // Room for an eighth more entries than this build's, allocated after the old array is
+    // freed: the lists grow a little as the water spreads, and a vector that resize() grows
+    // doubles its capacity (and holds the old array while it copies it over).
+    const std::size_t total = count_[n];
+    if (total > entries_.capacity()) {
+      std::vector<std::uint32_t>().swap(entries_);
+      entries_.reserve(total + total / 8);
+    }
+    entries_.resize(total);
 #pragma omp parallel for schedule(dynamic, 256)
     for (long ii = 0; ii < count; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);

@@ -160,7 +160,7 @@ class Simulation {
       if (neighbours_.stale(particles_.position)) reorderAndRebuild();
     }
     if (mdbc_) setup_.boundaries.posesAt(time_, nowPoses_);
-    evaluateAt(particles_.position, particles_.velocity, particles_.density, nowPoses_, ratesNow_);
+    evaluateAt(particles_.position, particles_.velocity, particles_.density, nowPoses_, lastRates_);
     if (shifting_) {
       const auto timed = phases_.time(Phase::forces);
       shifting_->measure(state_, particles_.kind, neighbours_);
@@ -171,7 +171,7 @@ class Simulation {
       for (std::size_t i = 0; i < particles_.size(); ++i)
         if (isBoundary(particles_.kind[i])) particles_.density[i] = state_[i].density;
     }
-    TimeStepLimits limits = timeStepLimits(ratesNow_, state_, particles_.kind.data(), h_, counted());
+    TimeStepLimits limits = timeStepLimits(lastRates_, state_, particles_.kind.data(), h_, counted());
     limits.viscous = viscousStepLimit();
     return limits;
   }
@@ -200,7 +200,7 @@ class Simulation {
     // The bodies' poses once per step; the particle loops only apply them.
     setup_.boundaries.posesAt(time_ + 0.5 * dt, halfPoses_);
     setup_.boundaries.posesAt(end, endPoses_);
-    integrator_.advance(particles_, ratesNow_, dt, {halfPoses_, endPoses_, setup_.boundaries.rho0},
+    integrator_.advance(particles_, lastRates_, dt, {halfPoses_, endPoses_, setup_.boundaries.rho0},
                         [this](auto& x, auto& v, auto& rho, Rates<Dim>& rates) {
                           if (beforeMidStep_) beforeMidStep_(x, v, rho);  // once a step: no cost
                           evaluateAt(x, v, rho, halfPoses_, rates);
@@ -268,12 +268,12 @@ class Simulation {
     }
   }
 
-  // The particle that limits the time step at the last evaluate().
+  // The particle that limits the time step at the last evaluate() (before the step it chose).
   StepLimiter stepLimiter() const {
-    return sph::stepLimiter(ratesNow_, state_, particles_.kind.data(), particles_.id.data(), h_,
+    return sph::stepLimiter(lastRates_, state_, particles_.kind.data(), particles_.id.data(), h_,
                             counted());
   }
-  double acceleration(std::size_t i) const { return ratesNow_.acceleration[i].norm(); }
+  double acceleration(std::size_t i) const { return lastRates_.acceleration[i].norm(); }
 
   double maxFluidSpeed() const { return maxSpeed(false); }
   double maxBoundarySpeed() const { return maxSpeed(true); }
@@ -508,7 +508,10 @@ class Simulation {
   Integrator integrator_;
   InteractionCoefficients coefficients_{};
   Vec<Dim> gravity_ = Vec<Dim>::Zero();
-  Rates<Dim> ratesNow_;
+  // The rates of the last evaluation: the current state's after evaluate(), the half step's
+  // after advance() (one set for both: the schemes read the first before they evaluate the
+  // second, and nothing reads them between a step and the next evaluate()).
+  Rates<Dim> lastRates_;
   BodyPoses<Dim> halfPoses_, endPoses_;  // of the step being taken
   BodyPoses<Dim> nowPoses_;              // at the evaluated time (mDBC's ghost nodes)
   std::optional<MdbcBoundary<Dim>> mdbc_;  // the mDBC boundary model, if selected

@@ -23,7 +23,7 @@ namespace sph {
 namespace gather {
 
 typedef double Doubles __attribute__((vector_size(64)));
-typedef long long Indices __attribute__((vector_size(64)));  // a 0/1 mask per lane
+typedef long long Indices __attribute__((vector_size(64)));  // flags or masks, one per lane
 
 // A neighbour's first 8 doubles in PairState order, and the buffer fields they go to.
 static_assert(sizeof(PairState<2>) == 8 * sizeof(double), "PairState<2> is 8 doubles");
